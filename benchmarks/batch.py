@@ -11,7 +11,10 @@ worker process and once with two, and reports:
 - ``task_overhead_per_run_s``: (tasks' wall - runs' own ``wall_time_s``) / runs: what a task
   does outside the run's timer (imports on a worker's first task, writing the run folder,
   the metrics where the run did not compute them);
-- ``cluster_start_s_1`` / ``_2``: starting the LocalCluster.
+- ``cluster_start_s_1`` / ``_2``: starting the LocalCluster, including each worker's warm-up
+  (imports, numba's cached kernels: ``drivermodel.sim.run.warm_up``, in parallel on the workers);
+- ``speedup_2_workers_end_to_end``: the same ratio on the whole wall time, start-up included
+  (what a user of this 16-run demo sees; it tends to ``speedup_2_workers`` as batches grow).
 
 The machine's load average and ``cpu_share_1``/``_2`` (CPU time the tasks got per second of
 their wall time; 1.0 = a free core per worker) are recorded too: on shared cores the speedup
@@ -74,6 +77,8 @@ def main(argv: list[str] | None = None) -> int:
         "runs_per_hour_1": rph1,
         "runs_per_hour_2": rph2,
         "speedup_2_workers": rph2 / rph1,
+        "speedup_2_workers_end_to_end": (one["execution_s"] + one["cluster_start_s"])
+        / (two["execution_s"] + two["cluster_start_s"]),
         "scheduler_overhead_per_run_s": (one["execution_s"] - one["sum_task_wall_s"]) / one["runs"],
         "task_overhead_per_run_s": (one["sum_task_wall_s"] - one["sum_run_wall_s"]) / one["runs"],
         "mean_run_wall_s": one["sum_run_wall_s"] / one["runs"],

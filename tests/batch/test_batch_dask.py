@@ -66,6 +66,16 @@ def raise_on_seed_2(scenario, runs_dir):
     return run_scenario(scenario, runs_dir)
 
 
+def fail_unless_warm(scenario, runs_dir):
+    """The real run, after checking that the worker was warmed up before its first task."""
+    body = sys.modules.get("drivermodel.body.body")
+    if body is None or not body.body_step_kernel.overloads or "libsumo" not in sys.modules:
+        raise RuntimeError("worker not warmed up before its first task")
+    from drivermodel.sim import run_scenario
+
+    return run_scenario(scenario, runs_dir)
+
+
 def die_on_seed_2(scenario, runs_dir):
     if scenario.run.seed == 2:
         os._exit(13)  # the worker process dies mid-task, as on an out-of-memory kill
@@ -120,6 +130,15 @@ def test_results_do_not_depend_on_worker_count(reference, tmp_path):
     a = pd.read_parquet(one.out / "runs" / rid / "timeseries.parquet")
     b = pd.read_parquet(reference[1].out / "runs" / rid / "timeseries.parquet")
     pd.testing.assert_frame_equal(a, b)
+
+
+def test_workers_are_warmed_up_before_their_first_run(tmp_path):
+    # the imports and numba's kernels load at the cluster's start, not in a worker's first run
+    batch = load_batch(small_batch(tmp_path, [1]))
+    res = run_batch(batch, tmp_path / "out", workers=2, progress=False, run_fn=fail_unless_warm)
+    table = pd.read_parquet(res.summary_path)
+    assert not res.failed, table["message"].tolist()
+    assert set(table["status"]) <= {"ok", "collision"}
 
 
 def test_raising_run_is_recorded_failed_and_the_others_finish(tmp_path):

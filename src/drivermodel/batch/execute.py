@@ -26,6 +26,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from distributed.diagnostics.plugin import WorkerPlugin
+
 from drivermodel.batch.spec import Batch
 from drivermodel.batch.store import (
     FINISHED,
@@ -102,6 +104,22 @@ def execute_run(scenario: Scenario, runs_dir: str, run_fn: RunFn | None = None) 
         "cpu_time_s": time.process_time() - c0,  # [s] of this worker process
         "pid": os.getpid(),
     }
+
+
+class WarmUp(WorkerPlugin):
+    """A Dask worker plugin: each worker runs :func:`drivermodel.sim.run.warm_up` as it joins.
+
+    A worker's first run would otherwise pay the imports and numba's kernel loading (~1.3 s);
+    done at start-up, this is part of the cluster's start-up time, and every run costs the same
+    whichever worker takes it.
+    """
+
+    name = "drivermodel-warm-up"
+
+    def setup(self, worker: Any) -> None:
+        from drivermodel.sim.run import warm_up
+
+        warm_up()
 
 
 def plan_entries(batch: Batch) -> list[dict[str, Any]]:
@@ -205,6 +223,7 @@ def _run_on_dask(
         client = Client(cluster)
     else:
         client = Client(scheduler)
+    client.register_plugin(WarmUp())  # also on workers that join later
     start_s = time.perf_counter() - t0
     bar = tqdm(
         total=n_total,

@@ -21,7 +21,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import lapack
-from scipy.signal import lfilter
 
 from drivermodel.cognition.model import DecisionModel
 
@@ -279,6 +278,8 @@ def _bdf2_integral(J: NDArray, h: float, G1: NDArray | None, G0: NDArray) -> NDA
         head = []
     if J.shape[1] == 0:
         return np.hstack(head)
+    from scipy.signal import lfilter  # scipy.signal takes ~1.8 s to import: only when solving
+
     zi = np.hstack([4.0 / 3.0 * G1 - 1.0 / 3.0 * G0, -1.0 / 3.0 * G1])  # filter state
     G = lfilter([2 * h / 3], [1.0, -4.0 / 3.0, 1.0 / 3.0], J, axis=1, zi=zi)[0]
     return np.hstack(head + [G])

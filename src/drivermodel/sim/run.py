@@ -279,3 +279,26 @@ def publish_run_folder(work: Path, final: Path) -> None:
         shutil.rmtree(trash, ignore_errors=True)
     else:
         os.replace(work, final)
+
+
+def warm_up() -> float:
+    """Load once per process what every run needs, and return the time it took [s].
+
+    Imports the drivers, the body, the metrics and libsumo, and builds and steps a default body
+    so that numba loads its cached kernels (~0.6 s). The first run of a process pays this
+    otherwise; a batch's workers call it at start-up. Results do not depend on it.
+    """
+    t0 = time.perf_counter()
+    import drivermodel.drivers.baseline  # noqa: F401
+    import drivermodel.drivers.coupled  # noqa: F401  (imports the body and cognition)
+    import drivermodel.metrics  # noqa: F401
+    from drivermodel.body import Body, BodyParams
+    from drivermodel.traffic.session import _ls
+
+    _ls()  # libsumo
+
+    body = Body(BodyParams())
+    body.set_wheel_target(0.0)
+    body.control(0.0)
+    body.step(1e-3, 0.0)
+    return time.perf_counter() - t0
