@@ -14,7 +14,8 @@ worker process and once with two, and reports:
 - ``cluster_start_s_1`` / ``_2``: starting the LocalCluster, including each worker's warm-up
   (imports, numba's cached kernels: ``drivermodel.sim.run.warm_up``, in parallel on the workers);
 - ``speedup_2_workers_end_to_end``: the same ratio on the whole wall time, start-up included
-  (what a user of this 16-run demo sees; it tends to ``speedup_2_workers`` as batches grow).
+  i.e. ``run_batch``'s whole wall time, cluster start-up and shutdown included (what a user of
+  this 16-run demo sees; it tends to ``speedup_2_workers`` as batches grow).
 
 The machine's load average and ``cpu_share_1``/``_2`` (CPU time the tasks got per second of
 their wall time; 1.0 = a free core per worker) are recorded too: on shared cores the speedup
@@ -47,11 +48,12 @@ def _one(batch_file: Path, workers: int, seeds: int | None) -> dict:
         table = pd.read_parquet(res.summary_path)
     if res.failed:
         raise SystemExit(f"benchmark batch had failed runs: {list(res.failed)}")
-    execution = res.wall_time_s - res.cluster_start_s
+    execution = res.execution_s
     return {
         "runs": res.n_runs,
         "execution_s": execution,
         "cluster_start_s": res.cluster_start_s,
+        "batch_wall_s": res.wall_time_s,
         "sum_run_wall_s": float(table["wall_time_s"].sum()),
         "sum_task_wall_s": res.task_wall_s,
         "sum_task_cpu_s": res.task_cpu_s,
@@ -77,8 +79,7 @@ def main(argv: list[str] | None = None) -> int:
         "runs_per_hour_1": rph1,
         "runs_per_hour_2": rph2,
         "speedup_2_workers": rph2 / rph1,
-        "speedup_2_workers_end_to_end": (one["execution_s"] + one["cluster_start_s"])
-        / (two["execution_s"] + two["cluster_start_s"]),
+        "speedup_2_workers_end_to_end": one["batch_wall_s"] / two["batch_wall_s"],
         "scheduler_overhead_per_run_s": (one["execution_s"] - one["sum_task_wall_s"]) / one["runs"],
         "task_overhead_per_run_s": (one["sum_task_wall_s"] - one["sum_run_wall_s"]) / one["runs"],
         "mean_run_wall_s": one["sum_run_wall_s"] / one["runs"],

@@ -52,7 +52,8 @@ class BatchResult:
     executed: tuple[str, ...]  # run ids executed now, in completion order
     failed: tuple[str, ...]  # run ids whose status is "failed" at the end
     wall_time_s: float  # [s] the whole call, cluster start included
-    cluster_start_s: float  # [s] starting (or connecting to) the cluster
+    cluster_start_s: float  # [s] starting (or connecting to) the cluster, workers warmed up
+    execution_s: float  # [s] from the first submission to the last result
     task_wall_s: float  # [s] sum over the executed tasks of their time inside the worker
     task_cpu_s: float  # [s] sum of the CPU time the tasks' processes got (contention check)
     summary_path: Path
@@ -161,12 +162,12 @@ def run_batch(
             todo.append(spec)
 
     results: list[dict[str, Any]] = []  # what each executed task returned, in completion order
-    cluster_start = 0.0
+    clock = {"start": 0.0, "execution": 0.0}  # [s] filled in by _run_on_dask
     try:
         if todo:
-            cluster_start = _run_on_dask(
+            _run_on_dask(
                 todo, runs_dir, workers, scheduler, progress, allowed_failures, run_fn,
-                n_total=len(batch.runs), results=results,
+                n_total=len(batch.runs), results=results, clock=clock,
             )  # fmt: skip
     finally:
         table = write_summary(out, plan)
@@ -178,7 +179,8 @@ def run_batch(
         executed=tuple(r["run_id"] for r in results),
         failed=failed,
         wall_time_s=time.perf_counter() - t_start,
-        cluster_start_s=cluster_start,
+        cluster_start_s=clock["start"],
+        execution_s=clock["execution"],
         task_wall_s=float(sum(r["wall_time_s"] for r in results)),
         task_cpu_s=float(sum(r["cpu_time_s"] for r in results)),
         summary_path=out / "summary.parquet",
@@ -196,8 +198,13 @@ def _run_on_dask(
     *,
     n_total: int,
     results: list[dict[str, Any]],
-) -> float:
-    """Submit the runs, follow them to the end; returns the cluster start-up time [s]."""
+    clock: dict[str, float],
+) -> None:
+    """Submit the runs and follow them to the end.
+
+    Sets ``clock["start"]``, the cluster's start-up, and ``clock["execution"]``, from the first
+    submission to the last result [s] (the cluster's shutdown is in neither).
+    """
     import dask
     from distributed import Client, LocalCluster, as_completed
     from tqdm import tqdm
@@ -224,7 +231,7 @@ def _run_on_dask(
     else:
         client = Client(scheduler)
     client.register_plugin(WarmUp())  # also on workers that join later
-    start_s = time.perf_counter() - t0
+    clock["start"] = time.perf_counter() - t0
     bar = tqdm(
         total=n_total,
         initial=n_total - len(todo),
@@ -234,6 +241,7 @@ def _run_on_dask(
         dynamic_ncols=True,
     )
     n_failed = 0
+    t_submit = time.perf_counter()
     try:
         by_key, futures = {}, []
         for spec in todo:
@@ -261,9 +269,9 @@ def _run_on_dask(
                 done=len(results) - n_failed, failed=n_failed, remaining=remaining, refresh=False
             )
             bar.update(1)
+        clock["execution"] = time.perf_counter() - t_submit
     finally:
         bar.close()
         client.close()
         if cluster is not None:
             cluster.close()
-    return start_s
