@@ -61,3 +61,42 @@ def test_infeasible_target_uses_flagged_least_squares_fallback() -> None:
     A2, b2 = _instance(rng)
     qp.solve(A2, b2)
     assert not qp.fallback
+
+
+@pytest.mark.parametrize("two_hands", [False, True])
+def test_qp_tolerance_on_a_wheel_turn_against_a_tight_solve(two_hands: bool) -> None:
+    # The QPs a 1 s wheel turn poses, solved at the body's tolerances and again with piqp at
+    # 1e-11 and piqp's default fraction to the boundary: the activations agree within 1e-6
+    # (the tolerance is chosen for this; see ActivationQP._new_solver).
+    import piqp
+
+    from drivermodel.body import Body, BodyParams
+    from drivermodel.body.trajectory import quintic
+
+    body = Body(BodyParams(two_hands=two_hands))
+    posed: list[tuple[np.ndarray, np.ndarray]] = []
+    solve = body.qp.solve
+
+    def record(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+        posed.append((A.copy(), b.copy()))
+        return solve(A, b)
+
+    body.qp.solve = record
+    f = quintic(0.0, 1.0, 0.0, 1.0)
+    got = []
+    for i in range(1000):
+        if i % 10 == 0:
+            body.set_wheel_target(*f(body.time))
+            body.control(0.0)
+            got.append(body.a_tilde.copy())
+        body.step(1e-3, 0.0)
+    assert len(posed) == len(got) == 100
+    tight = ActivationQP(body.qp.n, body.qp.m, body.qp.weights, body.params.min_activation)
+    st = tight._solver.settings
+    st.eps_abs = st.eps_duality_gap_abs = 1e-11
+    st.eps_rel = st.eps_duality_gap_rel = 1e-12
+    st.tau = piqp.DenseSolver().settings.tau
+    ref = [tight.solve(A, b).copy() for A, b in posed]
+    assert not tight.fallback
+    err = np.abs(np.array(got) - np.array(ref)).max()
+    assert err < 1e-6, err

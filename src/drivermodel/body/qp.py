@@ -28,6 +28,7 @@ import piqp
 from drivermodel.body._jit import jit
 
 FALLBACK_EPS = 1e-6  # [(N m)^2] effort weight in the least-squares fallback, relative
+_SOLVED = piqp.PIQP_SOLVED
 
 
 @jit
@@ -80,17 +81,23 @@ class ActivationQP:
         self.x = np.zeros(n)
         self.fallback = False  # the last solve used the fallback
         self.residual = 0.0  # [N m] ||A a - b|| of the returned a
-        self.status = ""
+        self.status = "solved"  # of the last solve: "solved" or "fallback (<piqp status>)"
 
     @staticmethod
     def _new_solver() -> piqp.DenseSolver:
         s = piqp.DenseSolver()
         s.settings.verbose = False
-        # rows are scaled to unit max coefficient, so the tolerances are in activations.
-        # (Looser tolerances or no duality-gap check save 1-4 of ~6 iterations but give
-        # visibly non-optimal activations; not worth it.)
-        s.settings.eps_abs = 1e-8
-        s.settings.eps_rel = 1e-9
+        # Rows are scaled to unit max coefficient, so the tolerances are in activations. On
+        # the QPs of a 1 s wheel turn (one and two hands), eps_abs = 1e-7 with a fraction to
+        # the boundary tau = 0.999 takes 4.1 / 4.8 iterations on average against 5.2 / 5.9 at
+        # piqp's 1e-8 / 0.99, and the activations stay within 6e-7 of a 1e-11 solve; 1e-6
+        # would save 0.1 iteration more for 1e-5 errors. tests/body/test_body_qp.py holds the
+        # turn's activations to 1e-6 of the tight solve.
+        s.settings.eps_abs = 1e-7
+        s.settings.eps_rel = 1e-8
+        s.settings.eps_duality_gap_abs = 1e-7
+        s.settings.eps_duality_gap_rel = 1e-8
+        s.settings.tau = 0.999
         s.settings.preconditioner_iter = 0  # rows are already scaled
         s.settings.max_iter = 60
         s.settings.preconditioner_reuse_on_update = True
@@ -100,16 +107,18 @@ class ActivationQP:
         """Activations for torque equalities A a = b; flags ``fallback`` if infeasible."""
         # scale each torque row to unit max coefficient (conditioning; same solution)
         _scale_rows(A, b, self._A, self._b)
-        if not self._set_up:
-            self._solver.setup(self._P, self._c, self._A, self._b, x_l=self._lo, x_u=self._hi)
-            self._set_up = True
+        solver = self._solver
+        if self._set_up:
+            solver.update(A=self._A, b=self._b)
         else:
-            self._solver.update(A=self._A, b=self._b)
-        status = self._solver.solve()
-        if status == piqp.PIQP_SOLVED:
-            self.residual = _clip_and_residual(self._solver.result.x, self._lo, A, b, self.x)
-            self.fallback = False
-            self.status = "solved"
+            solver.setup(self._P, self._c, self._A, self._b, x_l=self._lo, x_u=self._hi)
+            self._set_up = True
+        status = solver.solve()
+        if status == _SOLVED:
+            self.residual = _clip_and_residual(solver.result.x, self._lo, A, b, self.x)
+            if self.fallback:
+                self.fallback = False
+                self.status = "solved"
         else:
             x = self._least_squares(A, b)
             self.residual = _clip_and_residual(x, self._lo, A, b, self.x)
