@@ -1,4 +1,4 @@
-"""The numba-compiled kernels and the same code run as plain Python agree."""
+"""The numba-compiled kernels (body and vehicle) and the same code run as plain Python agree."""
 
 import json
 import os
@@ -11,7 +11,7 @@ import numpy as np
 SRC = Path(__file__).resolve().parents[2] / "src"
 
 SCRIPT = """
-import json, numpy as np
+import json, math, numpy as np
 from drivermodel.body import Body, BodyParams
 b = Body(BodyParams(two_hands=True))
 b.set_wheel_target(0.3, 0.5)
@@ -19,8 +19,13 @@ for i in range(60):
     if i % 10 == 0:
         b.control(0.5)
     b.step(1e-3, 0.5)
+from drivermodel.vehicle import Vehicle, VehicleParams, VehicleState
+car = Vehicle(VehicleParams(), VehicleState(0.0, 0.0, 0.3, 2.5, 0.0, 0.0))
+for i in range(3000):  # through the kinematic, blended and dynamic regimes
+    car.step(1.5 * math.sin(i / 400.0), 0.4, 1e-3)
 print(json.dumps({"q": b.q.tolist(), "a": b.activations.tolist(), "numba": __import__(
-    "drivermodel.body._jit", fromlist=["HAVE_NUMBA"]).HAVE_NUMBA}))
+    "drivermodel._jit", fromlist=["HAVE_NUMBA"]).HAVE_NUMBA, "car": list(car.state) + [
+    car.lateral_acceleration, car.self_aligning_torque]}))
 """
 
 
@@ -39,3 +44,5 @@ def test_compiled_and_python_kernels_agree() -> None:
     assert py["numba"] is False
     np.testing.assert_allclose(jit["q"], py["q"], rtol=1e-9, atol=1e-12)
     np.testing.assert_allclose(jit["a"], py["a"], rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(jit["car"], py["car"], rtol=1e-9, atol=1e-12)
+    assert jit["car"][3] > 5.0  # v_x: the car left the kinematic band

@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from drivermodel.body._jit import jit
+from drivermodel._jit import jit
 from drivermodel.body.control import TASK_SPACES, TaskController
 from drivermodel.body.multibody import arm_ik, build_model, grip_constraints, hand_grip_angles
 from drivermodel.body.muscle_set import SHOULDER_REFERENCE_ANGLE

@@ -31,7 +31,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from drivermodel.body._jit import jit
+from drivermodel._jit import jit
 from drivermodel.body.multibody import arm_base_placement, hand_grip_angles
 from drivermodel.body.muscle_set import ELBOW_IN_HUMERUS
 from drivermodel.body.params import BodyParams
@@ -86,21 +86,6 @@ def arm_ik_kernel(tx, ty, base, trans, arm, ex, ey, lh, out, row):
 
 
 @jit
-def _inv_small(m):
-    """Inverse of a 1x1 or 2x2 matrix (closed form; LAPACK costs more than the algebra)."""
-    out = np.empty_like(m)
-    if m.shape[0] == 1:
-        out[0, 0] = 1.0 / m[0, 0]
-        return out
-    det = m[0, 0] * m[1, 1] - m[0, 1] * m[1, 0]
-    out[0, 0] = m[1, 1] / det
-    out[0, 1] = -m[0, 1] / det
-    out[1, 0] = -m[1, 0] / det
-    out[1, 1] = m[0, 0] / det
-    return out
-
-
-@jit
 def control_kernel(
     law,
     task,
@@ -140,7 +125,10 @@ def control_kernel(
     theta_dot = v[0]
     lam_w = par[INERTIA] / (n_arms * r * r)
     p_w = (par[DAMP] * theta_dot + par[STIFF] * theta - tau_ext) / (n_arms * r)
+    k_x, k_v, k_q, d_q = par[K_X], par[K_V], par[K_Q], par[D_Q]
+    lam_s, mu_s, p_s = par[LAM_S], par[MU_S], par[P_S]
     ok = True
+    # Scalar 2x2 algebra throughout (no temporaries): the terms are those of the docstring.
     for k in range(n_arms):
         ang = grips[k] + theta
         ok = ok and arm_ik_kernel(
@@ -160,59 +148,87 @@ def control_kernel(
         m12 = m_full[c, c + 1]
         m22 = m_full[c + 1, c + 1]
         det = m11 * m22 - m12 * m12
-        mi = np.array([[m22 / det, -m12 / det], [-m12 / det, m11 / det]])  # M^-1
-        jh = np.array([[jac[k, 0, c], jac[k, 0, c + 1]], [jac[k, 1, c], jac[k, 1, c + 1]]])
+        i11, i12, i22 = m22 / det, -m12 / det, m11 / det  # M^-1 (symmetric)
+        j11, j12 = jac[k, 0, c], jac[k, 0, c + 1]  # J_hand: rows x, y; columns q_c, q_c+1
+        j21, j22 = jac[k, 1, c], jac[k, 1, c + 1]
         rho = math.hypot(pos[k, 0], pos[k, 1])
-        t = np.array([-pos[k, 1] / rho, pos[k, 0] / rho])  # CCW rim tangent at the hand
-        if task == 1:
-            js = np.empty((1, 2))
-            js[0, 0] = t[0] * jh[0, 0] + t[1] * jh[1, 0]  # J_s = t^T J_hand
-            js[0, 1] = t[0] * jh[0, 1] + t[1] * jh[1, 1]
-        else:
-            js = jh
-        lam = _inv_small(js @ mi @ js.T)  # eq 19
-        jbar = mi @ js.T @ lam
-        n_t = np.eye(2) - js.T @ jbar.T  # eq 24 (N^T); zero for the square 2-D hand task
-        g = np.array([g_full[c], g_full[c + 1]])
-        qa = np.array([q[c], q[c + 1]])
-        va = np.array([v[c], v[c + 1]])
-        posture = par[K_Q] * (q_des[k] - qa) - par[D_Q] * va
-        # target on the rim and its derivatives (the hand's own grip point)
+        tx, ty = -pos[k, 1] / rho, pos[k, 0] / rho  # CCW rim tangent at the hand
+        g1, g2 = g_full[c], g_full[c + 1]
+        b1, b2 = nle[c] - g1, nle[c + 1] - g2  # b: Coriolis and centrifugal
+        v1, v2 = v[c], v[c + 1]
+        post1 = k_q * (q_des[k, 0] - q[c]) - d_q * v1
+        post2 = k_q * (q_des[k, 1] - q[c + 1]) - d_q * v2
         ad = grips[k] + theta_d
         cd, sd = math.cos(ad), math.sin(ad)
-        xd = np.array([r * cd, r * sd])
-        xd_dot = r * rate_d * np.array([-sd, cd])
-        xd_acc = r * accel_d * np.array([-sd, cd]) - r * rate_d * rate_d * np.array([cd, sd])
-        x = np.array([pos[k, 0], pos[k, 1]])
-        x_dot = jh @ va
-        if task == 1:
-            e = np.array([r * (theta_d - theta)])
-            e_dot = np.array([r * (rate_d - theta_dot)])
-            ff = np.array([r * accel_d])
-            drift = np.array([t[0] * acc[k, 0] + t[1] * acc[k, 1]])  # Jdot_s qdot
-            lam_w_task = np.array([[lam_w]])
-            p_w_task = np.array([p_w])
-        else:
-            e = xd - x
-            e_dot = xd_dot - x_dot
-            ff = xd_acc
-            drift = np.array([acc[k, 0], acc[k, 1]])
-            lam_w_task = lam_w * np.outer(t, t)
-            p_w_task = p_w * t
-        if law == 1:  # simplified (eq 33-34): no compensation
-            force = par[SIMPLE_K] * e + par[SIMPLE_D] * e_dot
-            tau_star = posture
-        else:
-            b = np.array([nle[c] - g[0], nle[c + 1] - g[1]])
-            mu = jbar.T @ b - lam @ drift  # eq 20
-            p_arm = jbar.T @ g  # eq 21
-            f_star = ff + par[K_V] * e_dot + par[K_X] * e  # eq 25
-            lam_hat = par[LAM_S] * (lam + lam_w_task)  # eq 26-27 (degradable estimates)
-            force = lam_hat @ f_star + par[MU_S] * mu + par[P_S] * (p_arm + p_w_task)
-            tau_star = posture + par[P_S] * g
-        gam = js.T @ force + n_t @ tau_star  # eq 28
-        gamma[2 * k] = gam[0]
-        gamma[2 * k + 1] = gam[1]
+        if task == 1:  # 1-D arc task: J_s = t^T J_hand
+            s1 = tx * j11 + ty * j21
+            s2 = tx * j12 + ty * j22
+            lam = 1.0 / (s1 * (i11 * s1 + i12 * s2) + s2 * (i12 * s1 + i22 * s2))  # eq 19
+            jb1 = (i11 * s1 + i12 * s2) * lam  # Jbar = M^-1 J_s^T Lambda
+            jb2 = (i12 * s1 + i22 * s2) * lam
+            # N^T = I - J_s^T Jbar^T  (eq 24)
+            n11, n12 = 1.0 - s1 * jb1, -s1 * jb2
+            n21, n22 = -s2 * jb1, 1.0 - s2 * jb2
+            e = r * (theta_d - theta)
+            e_dot = r * (rate_d - theta_dot)
+            if law == 1:  # simplified (eq 33-34): no compensation
+                f = par[SIMPLE_K] * e + par[SIMPLE_D] * e_dot
+                ts1, ts2 = post1, post2
+            else:
+                drift = tx * acc[k, 0] + ty * acc[k, 1]  # Jdot_s qdot
+                mu = jb1 * b1 + jb2 * b2 - lam * drift  # eq 20
+                p_arm = jb1 * g1 + jb2 * g2  # eq 21
+                f_star = r * accel_d + k_v * e_dot + k_x * e  # eq 25
+                f = lam_s * (lam + lam_w) * f_star + mu_s * mu + p_s * (p_arm + p_w)  # 26-27
+                ts1, ts2 = post1 + p_s * g1, post2 + p_s * g2
+            gam1 = s1 * f + n11 * ts1 + n12 * ts2  # eq 28
+            gam2 = s2 * f + n21 * ts1 + n22 * ts2
+        else:  # 2-D hand task
+            # P = J M^-1, Lambda = (P J^T)^-1 (eq 19)
+            p11, p12 = j11 * i11 + j12 * i12, j11 * i12 + j12 * i22
+            p21, p22 = j21 * i11 + j22 * i12, j21 * i12 + j22 * i22
+            a11 = p11 * j11 + p12 * j12
+            a12 = p11 * j21 + p12 * j22
+            a21 = p21 * j11 + p22 * j12
+            a22 = p21 * j21 + p22 * j22
+            da = a11 * a22 - a12 * a21
+            l11, l12, l21, l22 = a22 / da, -a12 / da, -a21 / da, a11 / da
+            # Jbar = M^-1 J^T Lambda = P^T Lambda
+            jb11, jb12 = p11 * l11 + p21 * l21, p11 * l12 + p21 * l22
+            jb21, jb22 = p12 * l11 + p22 * l21, p12 * l12 + p22 * l22
+            # N^T = I - J^T Jbar^T (eq 24; zero up to round-off for the square task)
+            n11 = 1.0 - (j11 * jb11 + j21 * jb12)
+            n12 = -(j11 * jb21 + j21 * jb22)
+            n21 = -(j12 * jb11 + j22 * jb12)
+            n22 = 1.0 - (j12 * jb21 + j22 * jb22)
+            ex = r * cd - pos[k, 0]  # e = x_d - x, the hand's grip point on the rim
+            ey = r * sd - pos[k, 1]
+            ex_dot = -r * rate_d * sd - (j11 * v1 + j12 * v2)  # x_dot = J qdot
+            ey_dot = r * rate_d * cd - (j21 * v1 + j22 * v2)
+            if law == 1:
+                fx = par[SIMPLE_K] * ex + par[SIMPLE_D] * ex_dot
+                fy = par[SIMPLE_K] * ey + par[SIMPLE_D] * ey_dot
+                ts1, ts2 = post1, post2
+            else:
+                dx, dy = acc[k, 0], acc[k, 1]  # Jdot qdot
+                mu1 = jb11 * b1 + jb21 * b2 - (l11 * dx + l12 * dy)  # eq 20
+                mu2 = jb12 * b1 + jb22 * b2 - (l21 * dx + l22 * dy)
+                pa1 = jb11 * g1 + jb21 * g2  # eq 21
+                pa2 = jb12 * g1 + jb22 * g2
+                rr = r * rate_d * rate_d
+                fsx = -r * accel_d * sd - rr * cd + k_v * ex_dot + k_x * ex  # eq 25
+                fsy = r * accel_d * cd - rr * sd + k_v * ey_dot + k_x * ey
+                h11 = lam_s * (l11 + lam_w * tx * tx)  # eq 26-27: Lambda-hat
+                h12 = lam_s * (l12 + lam_w * tx * ty)
+                h21 = lam_s * (l21 + lam_w * ty * tx)
+                h22 = lam_s * (l22 + lam_w * ty * ty)
+                fx = h11 * fsx + h12 * fsy + mu_s * mu1 + p_s * (pa1 + p_w * tx)
+                fy = h21 * fsx + h22 * fsy + mu_s * mu2 + p_s * (pa2 + p_w * ty)
+                ts1, ts2 = post1 + p_s * g1, post2 + p_s * g2
+            gam1 = j11 * fx + j21 * fy + n11 * ts1 + n12 * ts2  # eq 28
+            gam2 = j12 * fx + j22 * fy + n21 * ts1 + n22 * ts2
+        gamma[2 * k] = gam1
+        gamma[2 * k + 1] = gam2
         # QP rows: R K_f a = Gamma - R f_p, R = -(dl/dq)^T   (eq 31-32)
         for jj in range(2):
             row = 2 * k + jj

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drivermodel.body._jit import jit
+from drivermodel._jit import jit
 
 F_TOE = 0.33  # Thelen 2003 tendon toe-region force (normalised)
 K_TOE = 3.0  # Thelen 2003 tendon toe-region shape factor

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drivermodel.body._jit import jit
+from drivermodel._jit import jit
 from drivermodel.body.muscle_set import ELBOW_IN_HUMERUS, MuscleSpec
 
 NOT_PULLEY = -(10**6)  # w_turns sentinel of an ordinary (non-pulley) wrap

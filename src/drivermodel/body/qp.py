@@ -25,7 +25,7 @@ import math
 import numpy as np
 import piqp
 
-from drivermodel.body._jit import jit
+from drivermodel._jit import jit
 
 FALLBACK_EPS = 1e-6  # [(N m)^2] effort weight in the least-squares fallback, relative
 _SOLVED = piqp.PIQP_SOLVED

@@ -24,13 +24,18 @@ the exact increment of x_kin over the step; the pose with the updated velocities
 mid-step heading and the mean v_x of the step (second order for steady turning, exact for
 constant acceleration).
 
-Everything per step is plain Python floats and ``math`` (a few microseconds per step).
+The steps run in one compiled kernel (numba, through :mod:`drivermodel._jit`; plain Python
+with the same code when numba is absent): at the 1 ms body rate the step is called 1000 times
+per simulated second, and as Python floats it cost ~5 us a call against ~1 us compiled.
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
+
+from drivermodel._jit import jit
 from drivermodel.vehicle.params import VehicleParams
 from drivermodel.vehicle.state import VehicleState
 
@@ -74,27 +79,7 @@ class Vehicle:
     (scrub) steering torque of a car at rest is not modelled.
     """
 
-    __slots__ = (
-        "params",
-        "_x",
-        "_y",
-        "_psi",
-        "_vx",
-        "_vy",
-        "_r",
-        "_a_cmd",
-        "_kin",
-        "_dt",
-        "_kdt",
-        "_state",
-        "road_wheel_angle",
-        "steering_wheel_angle",
-        "longitudinal_acceleration",
-        "lateral_acceleration",
-        "front_lateral_force",
-        "self_aligning_torque",
-        "_k",
-    )
+    __slots__ = ("params", "_s", "_o", "_k", "_dt", "_state")
 
     def __init__(self, params: VehicleParams, state: VehicleState) -> None:
         values = [float(v) for v in state]
@@ -103,19 +88,15 @@ class Vehicle:
         if values[3] < 0.0:
             raise ValueError(f"Vehicle state vx = {values[3]!r}: expected >= 0 (no reversing)")
         self.params = params
-        self._x, self._y, self._psi, self._vx, self._vy, self._r = values
-        self._a_cmd = 0.0
+        x, y, psi, vx, vy, r = values
         # [1/m] tan(delta) / L of the previous step; initially the curvature the state implies
-        self._kin = self._r / self._vx if self._vx > 0.0 else 0.0
-        self._dt = math.nan  # [s] the step the dt-scaled constants were made for
-        self._kdt = (0.0, 0.0, 0.0, 0.0, 0.0)
+        kin = r / vx if vx > 0.0 else 0.0
+        # state: x, y [m], psi [rad], v_x, v_y [m/s], r [rad/s], a_cmd [m/s^2], kin [1/m]
+        self._s = np.array([x, y, psi, vx, vy, r, 0.0, kin])
+        # outputs of the last step, see the properties below
+        self._o = np.zeros(_N_OUT)
+        self._dt = math.nan  # [s] the step last validated
         self._state: VehicleState | None = None  # built lazily, dropped by each step
-        self.road_wheel_angle = 0.0
-        self.steering_wheel_angle = 0.0
-        self.longitudinal_acceleration = 0.0
-        self.lateral_acceleration = 0.0
-        self.front_lateral_force = 0.0
-        self.self_aligning_torque = 0.0
         p = params
         cf, cr, lf, lr, m, iz = (
             p.cornering_stiffness_front,
@@ -126,29 +107,31 @@ class Vehicle:
             p.yaw_inertia,
         )
         # Coefficients of Rajamani's linear bicycle (sec. 2.3), without the 1/v_x factor.
-        self._k = (
-            lf + lr,  # 0 L
-            lr,  # 1
-            m,  # 2
-            iz,  # 3
-            (cf + cr) / m,  # 4 c_yy
-            (cf * lf - cr * lr) / m,  # 5 c_yr
-            (cf * lf - cr * lr) / iz,  # 6 c_ry
-            (cf * lf * lf + cr * lr * lr) / iz,  # 7 c_rr
-            cf / m,  # 8 b_y
-            cf * lf / iz,  # 9 b_r
-            p.steering_ratio,  # 10
-            p.max_steering_wheel_angle,  # 11
-            p.max_accel,  # 12
-            p.max_decel,  # 13
-            p.max_jerk,  # 14
-            p.kinematic_speed,  # 15
-            p.dynamic_speed,  # 16
-            1.0 / (p.dynamic_speed - p.kinematic_speed),  # 17
-            # 18: SAT per newton of front lateral force, at the steering wheel (see class doc)
-            -(p.pneumatic_trail + p.mechanical_trail)
-            * (1.0 - p.power_assist_fraction)
-            / p.steering_ratio,
+        self._k = np.array(
+            [
+                lf + lr,  # 0 L
+                lr,  # 1
+                m,  # 2
+                iz,  # 3
+                (cf + cr) / m,  # 4 c_yy
+                (cf * lf - cr * lr) / m,  # 5 c_yr
+                (cf * lf - cr * lr) / iz,  # 6 c_ry
+                (cf * lf * lf + cr * lr * lr) / iz,  # 7 c_rr
+                cf / m,  # 8 b_y
+                cf * lf / iz,  # 9 b_r
+                p.steering_ratio,  # 10
+                p.max_steering_wheel_angle,  # 11
+                p.max_accel,  # 12
+                p.max_decel,  # 13
+                p.max_jerk,  # 14
+                p.kinematic_speed,  # 15
+                p.dynamic_speed,  # 16
+                1.0 / (p.dynamic_speed - p.kinematic_speed),  # 17
+                # 18: SAT per newton of front lateral force, at the steering wheel (see class doc)
+                -(p.pneumatic_trail + p.mechanical_trail)
+                * (1.0 - p.power_assist_fraction)
+                / p.steering_ratio,
+            ]
         )
 
     # -- construction and pose -------------------------------------------------------
@@ -169,25 +152,55 @@ class Vehicle:
         """The current state. ``psi`` is continuous (not wrapped to (-pi, pi])."""
         st = self._state
         if st is None:
-            st = self._state = _make_state(
-                VehicleState, (self._x, self._y, self._psi, self._vx, self._vy, self._r)
-            )
+            st = self._state = _make_state(VehicleState, self._s[:6].tolist())
         return st
 
     @property
     def yaw_rate(self) -> float:
         """[rad/s] r."""
-        return self._r
+        return float(self._s[5])
 
     @property
     def speed(self) -> float:
         """[m/s] speed of the CG, hypot(v_x, v_y)."""
-        return math.hypot(self._vx, self._vy)
+        return math.hypot(self._s[3], self._s[4])
 
     def front_bumper(self) -> tuple[float, float]:
         """[m] World position of the front-bumper centre (SUMO's vehicle position)."""
         d = self.params.cg_to_front_bumper
-        return self._x + d * math.cos(self._psi), self._y + d * math.sin(self._psi)
+        x, y, psi = self._s[:3].tolist()
+        return x + d * math.cos(psi), y + d * math.sin(psi)
+
+    # -- outputs of the last step ------------------------------------------------------
+    @property
+    def road_wheel_angle(self) -> float:
+        """[rad] delta."""
+        return float(self._o[0])
+
+    @property
+    def steering_wheel_angle(self) -> float:
+        """[rad] after clipping at lock."""
+        return float(self._o[1])
+
+    @property
+    def longitudinal_acceleration(self) -> float:
+        """[m/s^2] dv_x/dt as realised (0 when braking at rest)."""
+        return float(self._o[2])
+
+    @property
+    def lateral_acceleration(self) -> float:
+        """[m/s^2] a_y = v_y' + v_x r, body frame, left positive."""
+        return float(self._o[3])
+
+    @property
+    def front_lateral_force(self) -> float:
+        """[N] F_yf."""
+        return float(self._o[4])
+
+    @property
+    def self_aligning_torque(self) -> float:
+        """[N m] at the steering wheel (see the class docstring)."""
+        return float(self._o[5])
 
     # -- stepping --------------------------------------------------------------------
     def step(self, steering_wheel_angle: float, pedal: float, dt: float) -> None:
@@ -201,102 +214,106 @@ class Vehicle:
         if n > 0:
             self._run(steering_wheel_angle, pedal, dt, n)
 
-    def _scale(self, dt: float) -> None:
-        """Validate ``dt`` and cache the constants that scale with it."""
-        if not (dt > 0.0 and math.isfinite(dt)):
-            raise ValueError(f"Vehicle step: dt = {dt!r}: expected a finite number > 0")
-        k = self._k
-        self._dt = dt
-        self._kdt = (dt * k[4], dt * k[5], dt * k[6], dt * k[7], dt * k[14])
-
     def _run(self, sw: float, pedal: float, dt: float, n: int) -> None:
         if sw != sw or pedal != pedal:
             raise ValueError(f"Vehicle step: steering {sw!r}, pedal {pedal!r}: expected numbers")
         if dt != self._dt:
-            self._scale(dt)
-        (L, lr, m, iz, _, _, _, _, b_y, b_r, ratio, sw_max, a_max, d_max, _,
-         v_kin, v_dyn, inv_band, sat_gain) = self._k  # fmt: skip
-        dt_yy, dt_yr, dt_ry, dt_rr, jerk_step = self._kdt
-        if sw > sw_max:
-            sw = sw_max
-        elif sw < -sw_max:
-            sw = -sw_max
-        delta = sw / ratio
-        if pedal > 1.0:
-            pedal = 1.0
-        elif pedal < -1.0:
-            pedal = -1.0
-        a_target = pedal * a_max if pedal >= 0.0 else pedal * d_max
-        kin = math.tan(delta) / L  # no-slip yaw rate per unit v_x (Rajamani sec. 2.2)
-        dt_bd_y = dt * b_y * delta
-        dt_bd_r = dt * b_r * delta
-        limited = jerk_step < math.inf
-        a_cmd = self._a_cmd
-        x, y, psi, vx, vy, r = self._x, self._y, self._psi, self._vx, self._vy, self._r
-        vx0 = vy0 = r0 = 0.0
-        kin0 = self._kin  # tan(delta) / L at the start of the first step (previous input)
-        cos, sin = math.cos, math.sin
-        for _ in range(n):
-            # 1. longitudinal: explicit Euler on v_x, clipped at 0 (no reversing)
-            if limited:
-                da = a_target - a_cmd
-                if da > jerk_step:
-                    da = jerk_step
-                elif da < -jerk_step:
-                    da = -jerk_step
-                a_cmd += da
-            else:
-                a_cmd = a_target
-            vx0, vy0, r0 = vx, vy, r
-            vx = vx0 + a_cmd * dt
-            if vx < 0.0:
-                vx = 0.0
-            # 2. lateral (v_y, r); x_kin = (l_r, 1) v_x tan(delta) / L
-            if vx >= v_dyn:  # dynamic bicycle: backward Euler on A_d x + B_d delta
-                iv = 1.0 / vx
-                m11 = 1.0 + dt_yy * iv  # I - dt A_d, Rajamani sec. 2.3 state matrix
-                m12 = dt * vx + dt_yr * iv
-                m21 = dt_ry * iv
-                m22 = 1.0 + dt_rr * iv
-                rhs1 = vy0 + dt_bd_y
-                rhs2 = r0 + dt_bd_r
-                det = m11 * m22 - m12 * m21
-                vy = (rhs1 * m22 - m12 * rhs2) / det
-                r = (m11 * rhs2 - m21 * rhs1) / det
-            elif vx <= v_kin:  # kinematic bicycle: no-slip velocities, algebraic
-                r = vx * kin
-                vy = lr * r
-            else:  # blend: backward Euler on lambda (A_d x + B_d delta) + (1 - lambda) x_kin'
-                lam = (vx - v_kin) * inv_band
-                dr_k = (1.0 - lam) * (vx * kin - vx0 * kin0)  # (1 - lambda) x_kin increment
-                li = lam / vx
-                m11 = 1.0 + dt_yy * li
-                m12 = lam * dt * vx + dt_yr * li
-                m21 = dt_ry * li
-                m22 = 1.0 + dt_rr * li
-                rhs1 = vy0 + lam * dt_bd_y + lr * dr_k
-                rhs2 = r0 + lam * dt_bd_r + dr_k
-                det = m11 * m22 - m12 * m21
-                vy = (rhs1 * m22 - m12 * rhs2) / det
-                r = (m11 * rhs2 - m21 * rhs1) / det
-            kin0 = kin
-            # 3. pose: new velocities, mid-step heading; trapezoidal v_x (exact for const a_x)
-            pm = psi + 0.5 * r * dt
-            psi += r * dt
-            c = cos(pm)
-            s = sin(pm)
-            vxm = 0.5 * (vx0 + vx)
-            x += (vxm * c - vy * s) * dt
-            y += (vxm * s + vy * c) * dt
-        self._x, self._y, self._psi, self._vx, self._vy, self._r = x, y, psi, vx, vy, r
+            if not (dt > 0.0 and math.isfinite(dt)):
+                raise ValueError(f"Vehicle step: dt = {dt!r}: expected a finite number > 0")
+            self._dt = dt
+        _run_kernel(self._k, self._s, self._o, float(sw), float(pedal), float(dt), int(n))
         self._state = None
-        self._a_cmd = a_cmd
-        self._kin = kin
-        self.road_wheel_angle = delta
-        self.steering_wheel_angle = sw
-        self.longitudinal_acceleration = (vx - vx0) / dt
-        ay = (vy - vy0) / dt + vx * r  # body-frame lateral acceleration of the CG
-        self.lateral_acceleration = ay
-        fyf = (lr * m * ay + iz * (r - r0) / dt) / L  # front axle force behind the motion
-        self.front_lateral_force = fyf
-        self.self_aligning_torque = sat_gain * fyf
+
+
+_N_OUT = 6  # road-wheel angle, steering-wheel angle, a_x, a_y, F_yf, aligning torque
+
+
+@jit
+def _run_kernel(k, s, o, sw, pedal, dt, n):
+    """n steps of dt [s] with the inputs held; state s and outputs o (Vehicle._s, _o) in place.
+
+    k = Vehicle._k (the model's constants); see the module docstring for the scheme.
+    """
+    L, lr, m, iz = k[0], k[1], k[2], k[3]
+    dt_yy, dt_yr, dt_ry, dt_rr = dt * k[4], dt * k[5], dt * k[6], dt * k[7]
+    b_y, b_r, ratio, sw_max, a_max, d_max = k[8], k[9], k[10], k[11], k[12], k[13]
+    jerk_step = dt * k[14]
+    v_kin, v_dyn, inv_band, sat_gain = k[15], k[16], k[17], k[18]
+    if sw > sw_max:
+        sw = sw_max
+    elif sw < -sw_max:
+        sw = -sw_max
+    delta = sw / ratio
+    if pedal > 1.0:
+        pedal = 1.0
+    elif pedal < -1.0:
+        pedal = -1.0
+    a_target = pedal * a_max if pedal >= 0.0 else pedal * d_max
+    kin = math.tan(delta) / L  # no-slip yaw rate per unit v_x (Rajamani sec. 2.2)
+    dt_bd_y = dt * b_y * delta
+    dt_bd_r = dt * b_r * delta
+    limited = jerk_step < math.inf
+    x, y, psi, vx, vy, r, a_cmd = s[0], s[1], s[2], s[3], s[4], s[5], s[6]
+    vx0 = vy0 = r0 = 0.0
+    kin0 = s[7]  # tan(delta) / L at the start of the first step (previous input)
+    for _ in range(n):
+        # 1. longitudinal: explicit Euler on v_x, clipped at 0 (no reversing)
+        if limited:
+            da = a_target - a_cmd
+            if da > jerk_step:
+                da = jerk_step
+            elif da < -jerk_step:
+                da = -jerk_step
+            a_cmd += da
+        else:
+            a_cmd = a_target
+        vx0, vy0, r0 = vx, vy, r
+        vx = vx0 + a_cmd * dt
+        if vx < 0.0:
+            vx = 0.0
+        # 2. lateral (v_y, r); x_kin = (l_r, 1) v_x tan(delta) / L
+        if vx >= v_dyn:  # dynamic bicycle: backward Euler on A_d x + B_d delta
+            iv = 1.0 / vx
+            m11 = 1.0 + dt_yy * iv  # I - dt A_d, Rajamani sec. 2.3 state matrix
+            m12 = dt * vx + dt_yr * iv
+            m21 = dt_ry * iv
+            m22 = 1.0 + dt_rr * iv
+            rhs1 = vy0 + dt_bd_y
+            rhs2 = r0 + dt_bd_r
+            det = m11 * m22 - m12 * m21
+            vy = (rhs1 * m22 - m12 * rhs2) / det
+            r = (m11 * rhs2 - m21 * rhs1) / det
+        elif vx <= v_kin:  # kinematic bicycle: no-slip velocities, algebraic
+            r = vx * kin
+            vy = lr * r
+        else:  # blend: backward Euler on lambda (A_d x + B_d delta) + (1 - lambda) x_kin'
+            lam = (vx - v_kin) * inv_band
+            dr_k = (1.0 - lam) * (vx * kin - vx0 * kin0)  # (1 - lambda) x_kin increment
+            li = lam / vx
+            m11 = 1.0 + dt_yy * li
+            m12 = lam * dt * vx + dt_yr * li
+            m21 = dt_ry * li
+            m22 = 1.0 + dt_rr * li
+            rhs1 = vy0 + lam * dt_bd_y + lr * dr_k
+            rhs2 = r0 + lam * dt_bd_r + dr_k
+            det = m11 * m22 - m12 * m21
+            vy = (rhs1 * m22 - m12 * rhs2) / det
+            r = (m11 * rhs2 - m21 * rhs1) / det
+        kin0 = kin
+        # 3. pose: new velocities, mid-step heading; trapezoidal v_x (exact for const a_x)
+        pm = psi + 0.5 * r * dt
+        psi += r * dt
+        c = math.cos(pm)
+        sn = math.sin(pm)
+        vxm = 0.5 * (vx0 + vx)
+        x += (vxm * c - vy * sn) * dt
+        y += (vxm * sn + vy * c) * dt
+    s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7] = x, y, psi, vx, vy, r, a_cmd, kin
+    ay = (vy - vy0) / dt + vx * r  # body-frame lateral acceleration of the CG
+    fyf = (lr * m * ay + iz * (r - r0) / dt) / L  # front axle force behind the motion
+    o[0] = delta
+    o[1] = sw
+    o[2] = (vx - vx0) / dt
+    o[3] = ay
+    o[4] = fyf
+    o[5] = sat_gain * fyf

@@ -1,4 +1,4 @@
-"""Optional numba acceleration of the per-body-step kernels.
+"""Optional numba acceleration of the per-body-step kernels (body and vehicle).
 
 The kernels are plain Python loops over muscles, written so that numba can compile them.
 Profiling showed the muscle path + contraction work per 1 ms body step is ~60 numpy calls
