@@ -120,10 +120,14 @@ def body_step_kernel(ci, cf, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp):
 
 @jit
 def integrate_kernel(q, v, acc, dt):
-    """Semi-implicit Euler; all joints are revolute, so q + v dt is pin.integrate."""
+    """Semi-implicit Euler; all joints are revolute, so q + v dt is pin.integrate.
+
+    Returns q[0], the wheel angle [rad].
+    """
     for i in range(q.shape[0]):
         v[i] += acc[i] * dt
         q[i] += v[i] * dt
+    return q[0]
 
 
 def _muscle_arrays(p: BodyParams, n_arms: int) -> MuscleArrays:
@@ -247,6 +251,15 @@ class Body:
         self._ring_i = 0
         self._dt_ring = None
         self._target = (0.0, 0.0, 0.0)
+        # the per-step calls' arguments, bound once (all of them are updated in place)
+        self._step_args = (
+            self._ci, self._cf, self.q, self.v, self.a_tilde, self.bank.state,
+            self.paths.dl_dq, self.tau, self._pi, self._pf, self.bank.params,
+        )  # fmt: skip
+        self._dyn_args = (
+            self.model, self.data, self.q, self.v, self.tau,
+            self.constraints, self.constraint_data, self.prox,
+        )  # fmt: skip
         self.reset(0.0)
 
     # ------------------------------------------------------------------ state and targets
@@ -359,42 +372,26 @@ class Body:
         self.a_tilde[:] = self.qp.solve(self._a_mat, self._b_vec)
         self.qp_fallback = self.qp.fallback
 
-    def step(self, dt: float, external_wheel_torque: float) -> None:
-        """One body step of dt [s]: excitation, activation, contraction, constrained multibody."""
+    def step(self, dt: float, external_wheel_torque: float) -> float:
+        """One body step of dt [s]: excitation, activation, contraction, constrained multibody.
+
+        ``external_wheel_torque`` [N m] on the wheel (the vehicle's self-aligning torque).
+        Returns the wheel angle [rad] after the step (``wheel_angle``).
+        """
         if self._dt_ring is None:
             self._init_delay(dt)
         cf = self._cf
         cf[0] = dt
         cf[7] = external_wheel_torque
-        body_step_kernel(
-            self._ci,
-            cf,
-            self.q,
-            self.v,
-            self.a_tilde,
-            self.bank.state,
-            self.paths.dl_dq,
-            self.tau,
-            self._pi,
-            self._pf,
-            self.bank.params,
-        )
-        acc = pin.constraintDynamics(
-            self.model,
-            self.data,
-            self.q,
-            self.v,
-            self.tau,
-            self.constraints,
-            self.constraint_data,
-            self.prox,
-        )
-        integrate_kernel(self.q, self.v, acc, dt)
+        body_step_kernel(*self._step_args)
+        acc = pin.constraintDynamics(*self._dyn_args)
+        wheel = integrate_kernel(self.q, self.v, acc, dt)
         self.time += dt
         if self._delay_steps:
             i = self._ring_i = (self._ring_i + 1) % self._ring_q.shape[0]
             self._ring_q[i] = self.q
             self._ring_v[i] = self.v
+        return wheel
 
     def _init_delay(self, dt: float) -> None:
         self._dt_ring = dt

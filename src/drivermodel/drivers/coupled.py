@@ -260,10 +260,8 @@ class CoupledDriver:
 
     def body_step(self, dt: float, self_aligning_torque: float) -> float:
         self._sat = self_aligning_torque
-        body = self.body
-        body.step(dt, self_aligning_torque)
-        self.wheel_angle = body.wheel_angle
-        return self.wheel_angle
+        w = self.wheel_angle = self.body.step(dt, self_aligning_torque)
+        return w
 
     def trace(self) -> dict[str, Any]:
         b = self.body

@@ -170,10 +170,9 @@ def simulate(
             if driver.has_body:
                 sat = vehicle.self_aligning_torque
                 pedal = driver.pedal
+                body_step, vehicle_step = driver.body_step, vehicle.step
                 for _ in range(n_body):
-                    w = driver.body_step(dt_b, sat)
-                    vehicle.step(w, pedal, dt_b)
-                    sat = vehicle.self_aligning_torque
+                    sat = vehicle_step(body_step(dt_b, sat), pedal, dt_b)
             else:
                 vehicle.advance(driver.wheel_angle, driver.pedal, dt_b, n_body)
             c = clock()

@@ -203,10 +203,11 @@ class Vehicle:
         return float(self._o[5])
 
     # -- stepping --------------------------------------------------------------------
-    def step(self, steering_wheel_angle: float, pedal: float, dt: float) -> None:
+    def step(self, steering_wheel_angle: float, pedal: float, dt: float) -> float:
         """Advance by one step of ``dt`` [s]: steering-wheel angle [rad] (left positive),
-        pedal in [-1, 1] (clipped; + throttle, - brake)."""
-        self._run(steering_wheel_angle, pedal, dt, 1)
+        pedal in [-1, 1] (clipped; + throttle, - brake). Returns the step's
+        ``self_aligning_torque`` [N m] (for the body's next step)."""
+        return self._run(steering_wheel_angle, pedal, dt, 1)
 
     def advance(self, steering_wheel_angle: float, pedal: float, dt: float, n: int) -> None:
         """``n`` steps of ``dt`` [s] with the inputs held (same result as ``n`` calls of
@@ -214,15 +215,15 @@ class Vehicle:
         if n > 0:
             self._run(steering_wheel_angle, pedal, dt, n)
 
-    def _run(self, sw: float, pedal: float, dt: float, n: int) -> None:
+    def _run(self, sw: float, pedal: float, dt: float, n: int) -> float:
         if sw != sw or pedal != pedal:
             raise ValueError(f"Vehicle step: steering {sw!r}, pedal {pedal!r}: expected numbers")
         if dt != self._dt:
             if not (dt > 0.0 and math.isfinite(dt)):
                 raise ValueError(f"Vehicle step: dt = {dt!r}: expected a finite number > 0")
             self._dt = dt
-        _run_kernel(self._k, self._s, self._o, float(sw), float(pedal), float(dt), int(n))
         self._state = None
+        return _run_kernel(self._k, self._s, self._o, float(sw), float(pedal), float(dt), int(n))
 
 
 _N_OUT = 6  # road-wheel angle, steering-wheel angle, a_x, a_y, F_yf, aligning torque
@@ -231,6 +232,8 @@ _N_OUT = 6  # road-wheel angle, steering-wheel angle, a_x, a_y, F_yf, aligning t
 @jit
 def _run_kernel(k, s, o, sw, pedal, dt, n):
     """n steps of dt [s] with the inputs held; state s and outputs o (Vehicle._s, _o) in place.
+
+    Returns the self-aligning torque [N m] (o[5]).
 
     k = Vehicle._k (the model's constants); see the module docstring for the scheme.
     """
@@ -317,3 +320,4 @@ def _run_kernel(k, s, o, sw, pedal, dt, n):
     o[3] = ay
     o[4] = fyf
     o[5] = sat_gain * fyf
+    return o[5]
