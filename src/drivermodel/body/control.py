@@ -290,6 +290,8 @@ class TaskController:
         self._acc = np.zeros((n, 2))
         self._pos = np.zeros((n, 2))
         self._zero = np.zeros(model.nv)
+        # views of the Data's M (upper triangle), nle and g, which Pinocchio fills in place
+        self._m_full, self._nle, self._g = self.data.M, self.data.nle, self.data.g
 
     def compute(
         self,
@@ -309,16 +311,15 @@ class TaskController:
         """Fill gamma [N m] and the QP rows for wheel target theta_d [rad], rate [rad/s], accel."""
         model, data = self.model, self.data
         pin.forwardKinematics(model, data, q, v, self._zero)
-        pin.updateFramePlacements(model, data)
         pin.computeJointJacobians(model, data, q)
         pin.crba(model, data, q)
         pin.nonLinearEffects(model, data, q, v)
         pin.computeGeneralizedGravity(model, data, q)
+        lwa = pin.LOCAL_WORLD_ALIGNED
         for k, fid in enumerate(self.frames):
-            self._jac[k] = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            a = pin.getFrameClassicalAcceleration(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            self._acc[k] = a.linear[:2]
-            self._pos[k] = data.oMf[fid].translation[:2]
+            self._jac[k] = pin.getFrameJacobian(model, data, fid, lwa)
+            self._acc[k] = pin.getFrameClassicalAcceleration(model, data, fid, lwa).linear[:2]
+            self._pos[k] = pin.updateFramePlacement(model, data, fid).translation[:2]
         ok = control_kernel(
             self.law,
             self.task,
@@ -329,9 +330,9 @@ class TaskController:
             rate_d,
             accel_d,
             tau_ext,
-            data.M,
-            data.nle,
-            data.g,
+            self._m_full,
+            self._nle,
+            self._g,
             self._jac,
             self._acc,
             self._pos,
