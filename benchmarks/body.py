@@ -8,7 +8,10 @@ Measured side by side in one run, on one core:
   wheel turn, best of 3 runs; ``rtf_median`` and ``rtf_cpu`` (process CPU time) too, since the
   machine may be shared. Also for two hands, the rigid tendon, and with numba disabled
   (``DRIVERMODEL_NO_NUMBA=1``, in a subprocess) to show what the compiled kernels buy.
-- ``qp_median_us``: median wall time of one QP solve (piqp dense, update + solve).
+- ``qp_median_us``: median wall time of one QP solve (piqp dense, update + solve), the same
+  mid-turn QP solved repeatedly (hot caches); ``qp_in_loop``: the median, 10th/90th percentile
+  and mean piqp iterations of every QP a closed-loop wheel turn poses, each timed where it is
+  solved (between body steps, with colder caches: slower than the hot figure).
 - ``stages_us``: median per-call cost of each stage of a body step and a control step.
 - OpenSim 4.6 on comparable work, in its own environment (``benchmarks/requirements-opensim.txt``,
   default interpreter /work/venv-opensim/bin/python): a 1 s Arm26 forward simulation at
@@ -85,6 +88,42 @@ def _median_us(func, n: int) -> float:
         func()
         samples[i] = time.perf_counter() - t0
     return float(np.median(samples) * 1e6)
+
+
+def qp_in_loop(sim_time: float, two_hands: bool = False) -> dict:
+    """Wall time [us] and piqp iterations of every QP solve of a closed-loop wheel turn."""
+    from drivermodel.body.body import Body
+    from drivermodel.body.params import BodyParams
+
+    body = Body(BodyParams(two_hands=two_hands))
+    out = quintic(0.1, sim_time / 3, 0.0, math.pi / 2)
+    back = quintic(0.1 + sim_time / 2, sim_time / 3, math.pi / 2, 0.0)
+    solve, clock = body.qp.solve, time.perf_counter
+    walls: list[float] = []
+    iters: list[int] = []
+
+    def timed(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+        t0 = clock()
+        x = solve(A, b)
+        walls.append(clock() - t0)
+        return x
+
+    body.qp.solve = timed
+    for i in range(int(round(sim_time / DT))):
+        if i % N_CTRL == 0:
+            t = body.time
+            body.set_wheel_target(*(out(t) if t < 0.1 + sim_time / 2 else back(t)))
+            body.control(0.0)
+            iters.append(body.qp._solver.result.info.iter)
+        body.step(DT, 0.0)
+    us = np.array(walls) * 1e6
+    return {
+        "median_us": float(np.median(us)),
+        "p10_us": float(np.percentile(us, 10)),
+        "p90_us": float(np.percentile(us, 90)),
+        "iterations_mean": float(np.mean(iters)),
+        "solves": len(us),
+    }
 
 
 def stages(n: int, two_hands: bool = False) -> dict:
@@ -267,6 +306,8 @@ def main(argv: list[str] | None = None) -> int:
     result["stages_us"] = st
     result["stages_us_two_hands"] = stages(500 if args.quick else 3000, two_hands=True)
     result["qp_median_us"] = st["qp"]
+    result["qp_in_loop"] = qp_in_loop(sim)
+    result["qp_in_loop_two_hands"] = qp_in_loop(sim, two_hands=True)
     rtf_py = no_numba_rtf(0.2 if args.quick else 0.5)
     result["rtf_without_numba"] = rtf_py
     if rtf_py:
