@@ -102,6 +102,8 @@ def test_ndt_kernels_sum_to_one_with_right_mean():
         lambda: NdtGaussian(sigma=0.0),
         lambda: StartBiased(bias=1.0),
         lambda: DriftAttentionGated(lapse_duration=0.0),
+        lambda: DriftAttentionGated(lapse_noise=1.5),
+        lambda: DriftAttentionGated(start_lapsed=-0.1),
         lambda: DriftGap(alpha=float("nan")),
     ],
 )

@@ -61,10 +61,35 @@ def test_predict_gap_acceptance_matches_monte_carlo(name):
     model = get_phenotype(name).model
     n = 100_000
     for i in range(2):
+        # dt = 2 ms: at 5 ms the simulation's own time discretisation biases the upper RT
+        # quantiles of the distracted driver (1.6 s glances away) by ~0.013 s
         res = simulate_gap_trials(
-            model, tta[i], dist[i], n, np.random.default_rng(10 + i), dt=0.005
+            model, tta[i], dist[i], n, np.random.default_rng(10 + i), dt=0.002
         )
         _mc_check(pred, res, i, n)
+
+
+@pytest.mark.parametrize("lapse_noise", [0.0, 0.5])
+def test_grid_solver_matches_monte_carlo_with_scaled_lapse_noise(lapse_noise):
+    # a lapse scales the noise (0: the accumulation pauses), and decisions may start in one
+    tta = np.array([4.0, 6.0])
+    dist = np.array([90.0, 150.0])
+    ph = get_phenotype("distracted", lapse_noise=lapse_noise, start_lapsed=0.3)
+    pred = predict_gap_acceptance(ph, tta, dist)
+    n = 100_000
+    for i in range(2):
+        rng = np.random.default_rng(20 + i)
+        res = simulate_gap_trials(ph.model, tta[i], dist[i], n, rng, dt=0.002)
+        p = pred.p_go.ravel()[i]
+        assert abs(res.go.mean() - p) < 3 * np.sqrt(p * (1 - p) / n)
+        rt = res.rt[res.go]
+        assert abs(rt.mean() - pred.rt_mean.ravel()[i]) < 3 * rt.std() / np.sqrt(rt.size) + 2e-3
+        # the glances away give the RTs a long tail: each quantile within 3 bootstrap sd of
+        # its sampling distribution (at least 0.01 s)
+        levels = pred.quantile_levels
+        boot = [np.quantile(rng.choice(rt, rt.size), levels) for _ in range(100)]
+        tol = np.maximum(0.01, 3 * np.std(boot, axis=0))
+        assert np.all(np.abs(np.quantile(rt, levels) - pred.rt_quantiles.reshape(-1, 9)[i]) < tol)
 
 
 def test_predict_is_vectorised_over_conditions():

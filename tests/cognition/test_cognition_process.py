@@ -158,3 +158,45 @@ def test_lapses_follow_their_rates():
         att.append(proc.attending)
     # stationary attending fraction of the two-state chain: 1 / (1 + rate * duration)
     assert np.mean(att) == pytest.approx(1 / (1 + 10.0 * 0.05), abs=0.03)  # ~1300 cycles
+
+
+def test_a_paused_lapse_holds_the_decision_variable():
+    # lapse_noise = 0: while looking away nothing is sampled, so x does not move at all (the
+    # bound is fixed and wide, so no decision ends the run); while attending it diffuses
+    drift = DriftAttentionGated(lapse_rate=2.0, lapse_duration=0.5, lapse_noise=0.0)
+    model = DecisionModel(drift=drift, bound=BoundFixed(50.0), ndt=NdtFixed(0.0))
+    proc = DecisionProcess(model, np.random.default_rng(2))
+    ev = GapEvidence(tta=12.0, distance=150.0, gap_id="car")
+    held = moved = 0
+    for i in range(20_000):
+        x0 = proc.x
+        proc.step(i * 0.001, 0.001, ev)
+        if not proc.attending:  # the step was taken in a lapse
+            assert proc.x == x0
+            held += 1
+        else:
+            moved += proc.x != x0
+    assert held > 5000 and moved > 5000
+    # with the noise continuing (lapse_noise = 1), a lapse still moves x
+    drift1 = DriftAttentionGated(lapse_rate=2.0, lapse_duration=0.5, lapse_noise=1.0)
+    proc = DecisionProcess(
+        DecisionModel(drift=drift1, bound=BoundFixed(50.0)), np.random.default_rng(2)
+    )
+    changed = 0
+    for i in range(2000):
+        x0 = proc.x
+        proc.step(i * 0.001, 0.001, ev)
+        changed += (not proc.attending) and proc.x != x0
+    assert changed > 100
+
+
+def test_decisions_start_in_a_lapse_with_the_given_probability():
+    drift = DriftAttentionGated(lapse_rate=0.5, lapse_duration=1.6, start_lapsed=0.3)
+    model = DecisionModel(drift=drift)
+    rng = np.random.default_rng(9)
+    n = 4000
+    lapsed = sum(not DecisionProcess(model, rng).attending for _ in range(n))
+    assert lapsed / n == pytest.approx(0.3, abs=3 * math.sqrt(0.3 * 0.7 / n))
+    # the batched simulator and the grid solver start from the same split: see the Monte
+    # Carlo agreement of the distracted phenotype (tests/cognition/test_cognition_fokker_planck.py)
+    assert DecisionProcess(DecisionModel(), rng).attending  # no lapses: always attending

@@ -195,7 +195,13 @@ def test_trend_distracted_stalls_more_often(trend_runs) -> None:
         p: np.mean([not (s["went"] and s["wait_time"] <= window) for s in trend_runs[p]])
         for p in ("distracted-weak", "neutral-weak")
     }
-    assert stall["distracted-weak"] > stall["neutral-weak"], stall
+    assert stall["distracted-weak"] >= stall["neutral-weak"] + 0.15, stall  # >= 3 seeds in 20
+    # and when it goes, it has waited longer on average (glances away hold the decision)
+    wait = {
+        p: np.nanmean(_values(trend_runs[p], "wait_time"))
+        for p in ("distracted-weak", "neutral-weak")
+    }
+    assert wait["distracted-weak"] > wait["neutral-weak"] + 0.2, wait
 
 
 def _paired(runs_a: list[dict], runs_b: list[dict], key: str) -> tuple[np.ndarray, np.ndarray]:

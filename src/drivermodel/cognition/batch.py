@@ -51,6 +51,7 @@ def simulate_gap_trials(
     x = model.start.sample_array(rng, b_start)
     lapse_on, lapse_off = model.drift.lapse_rates()
     gated = lapse_on > 0
+    lapse_noise = model.drift.lapse_noise_factor() if gated else 1.0  # [-] on the noise
     p_on = -np.expm1(-lapse_on * dt)
     p_off = -np.expm1(-lapse_off * dt)
     choice = np.zeros(n_trials, dtype=np.int8)
@@ -72,6 +73,9 @@ def simulate_gap_trials(
     tt, dd, vv, cc = tta0, d0, speed_ratio, cond
     u_prev = b_start  # the bound at the start of the step (= the end of the previous one)
     attending = np.ones(n_trials, dtype=bool)
+    p_start = model.drift.lapse_at_start()  # [-] probability of starting in a lapse
+    if p_start > 0:  # drawn only then (other models' random streams unchanged)
+        attending = rng.random(n_trials) >= p_start
     alive = np.ones(n_trials, dtype=bool)
     for i in range(n_steps):
         t = i * dt
@@ -96,6 +100,8 @@ def simulate_gap_trials(
             attending = np.where(attending, r >= p_on, r < p_off)
             a = np.where(attending, a, 0.0)
         c = c_t[i]
+        if lapse_noise != 1.0:  # per trial: the noise of a lapsed trial is scaled
+            c = np.where(attending, c, c * lapse_noise)
         x0 = x
         x1 = x0 + a * dt + (c * sq) * rng.standard_normal(n)
         u0 = u_prev
@@ -104,11 +110,13 @@ def simulate_gap_trials(
         bridged = np.zeros(n, dtype=bool)
         if bridge:
             # crossing probability of the Brownian bridge, only where it is not negligible
-            k = -2.0 / (c * c * dt)
-            g_up = k * np.maximum(u0 - x0, 0.0) * (u1 - x1)
-            g_lo = k * np.maximum(x0 + u0, 0.0) * (x1 + u1)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                k = -2.0 / (c * c * dt)  # -inf where a lapse holds the variable (c = 0)
+                g_up = k * np.maximum(u0 - x0, 0.0) * (u1 - x1)
+                g_lo = k * np.maximum(x0 + u0, 0.0) * (x1 + u1)
             r = rng.random(n)
-            near = np.flatnonzero(~(up | lo) & ((g_up > -40.0) | (g_lo > -40.0)))
+            cand = ~(up | lo) & ((g_up > -40.0) | (g_lo > -40.0))  # (NaN where c = 0: False)
+            near = np.flatnonzero(cand)
             p_up = np.exp(g_up[near])
             p_lo = np.exp(g_lo[near])
             b_up = r[near] < p_up

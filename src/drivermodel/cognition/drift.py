@@ -3,8 +3,9 @@
 Contract: ``rate(t, ev) -> float`` for one step (plain floats, no numpy), and
 ``rate_array(t, tta, distance) -> ndarray`` for the grid solver and batched simulator (arrays
 broadcast; conditions x time). Attention gating is a two-state Markov chain
-(attending <-> lapsed) whose switching rates a component exposes through ``lapse_rates()``;
-the stepper and the solvers apply it, so the rate methods return the attending value.
+(attending <-> lapsed) whose switching rates a component exposes through ``lapse_rates()``,
+and the factor on the noise during a lapse through ``lapse_noise_factor()``; the stepper and
+the solvers apply them, so the rate methods return the attending value.
 The external additive input (body -> cognition coupling) is an argument of the stepper.
 """
 
@@ -37,6 +38,12 @@ class DriftConstant:
 
     def lapse_rates(self) -> tuple[float, float]:
         return 0.0, math.inf
+
+    def lapse_noise_factor(self) -> float:
+        return 1.0
+
+    def lapse_at_start(self) -> float:
+        return 0.0
 
 
 @dataclass(frozen=True)
@@ -77,19 +84,39 @@ class DriftGap:
     def lapse_rates(self) -> tuple[float, float]:
         return 0.0, math.inf
 
+    def lapse_noise_factor(self) -> float:
+        return 1.0
+
+    def lapse_at_start(self) -> float:
+        return 0.0
+
 
 @dataclass(frozen=True)
 class DriftAttentionGated(DriftGap):
     """Gap evidence sampled only while the driver looks at the road.
 
     Attention lapses start at rate ``lapse_rate`` and last an exponentially distributed time of
-    mean ``lapse_duration``; during a lapse the drift is 0 (the noise continues), so evidence
-    accumulates more slowly and decisions stall. Exponential durations make (x, attending) a
-    Markov process, which the grid solver integrates exactly in the two states.
+    mean ``lapse_duration``. During a lapse the drift is 0 and the noise is multiplied by
+    ``lapse_noise`` (the external input, the body's, is not gated):
+
+    - 1 (the default): the noise goes on, as in the gaze-weighted drift of the attentional DDM
+      (Krajbich, Armel & Rangel 2010, Nature Neuroscience 13). With the drift gone the decision
+      variable random-walks, so lapses make decisions more random and barely slower: they do not
+      stall a decision.
+    - 0: nothing about the gap is sampled while looking away, so its evidence and that
+      evidence's noise both stop: the decision variable holds until the gaze returns, and
+      decisions stall by the time spent in lapses. The bounds still follow the gap (a
+      collapsing bound can meet the held variable: a decision forced by time pressure).
+
+    A decision starts in a lapse with probability ``start_lapsed`` (default 0: attending).
+    Exponential durations make (x, attending) a Markov process, which the grid solver integrates
+    exactly in the two states.
     """
 
     lapse_rate: float = 0.5  # [1/s] rate at which lapses start while attending
     lapse_duration: float = 0.8  # [s] mean duration of a lapse
+    lapse_noise: float = 1.0  # [-] factor on the noise during a lapse (0: the sampling pauses)
+    start_lapsed: float = 0.0  # [-] probability that a decision starts in a lapse
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -97,10 +124,22 @@ class DriftAttentionGated(DriftGap):
         check(
             self, "lapse_duration", 0 < self.lapse_duration < math.inf, "expected a number > 0 [s]"
         )
+        check(self, "lapse_noise", 0 <= self.lapse_noise <= 1, "expected a number in [0, 1]")
+        check(self, "start_lapsed", 0 <= self.start_lapsed <= 1, "expected a number in [0, 1]")
 
     def lapse_rates(self) -> tuple[float, float]:
         """(rate attending -> lapsed [1/s], rate lapsed -> attending [1/s])."""
         return self.lapse_rate, 1.0 / self.lapse_duration
+
+    def lapse_noise_factor(self) -> float:
+        """[-] the factor on the noise during a lapse (``lapse_noise``)."""
+        return self.lapse_noise
+
+    def lapse_at_start(self) -> float:
+        """[-] probability that a decision starts in a lapse (``start_lapsed``; the chain's
+        stationary value, rate x duration / (1 + rate x duration), if the driver was already
+        busy with something else when the decision began)."""
+        return self.start_lapsed if self.lapse_rate > 0 else 0.0
 
 
 DRIFTS: dict[str, type] = {

@@ -11,7 +11,10 @@ first-passage probability through that bound. All conditions are solved at once 
 system per time step (LAPACK gtsv / gbsv).
 
 Attention-gated drift (two-state chain attending <-> lapsed, rates from the drift component)
-is solved exactly as a coupled pair of densities (interleaved, a pentadiagonal system).
+is solved exactly as a coupled pair of densities (interleaved, a pentadiagonal system). In a
+lapse the drift is 0 and the diffusion scaled by the square of the drift component's noise
+factor; at 0 the lapsed density only moves with the bounds (which never widen in these trials,
+so its outflow is never negative).
 """
 
 from __future__ import annotations
@@ -157,7 +160,10 @@ def _coefficients(model, tta, dist, t_end, h_step, M):
     y_l, y_r = y_face[:-1], y_face[1:]  # the faces left and right of each interior node
     shape = (len(t_end), tta.size, M - 1)
     out = []
-    for a_s in [A, np.zeros_like(A)] if lapse_on > 0 else [A]:
+    states = [(A, Dh)]  # attending
+    if lapse_on > 0:  # lapsed: no drift, the noise scaled (its variance by the square)
+        states.append((np.zeros_like(A), Dh * model.drift.lapse_noise_factor() ** 2))
+    for a_s, Dh in states:
         # L q_i = -(F_{i+1/2} - F_{i-1/2})/h,  F = V (q_i + q_{i+1})/2 - D (q_{i+1} - q_i)/h,
         # with the face velocity V = A/b - (b'/b) y linear in y: V/(2h) = P + Q y
         P = (a_s / b * (0.5 / h))[:, :, None]
@@ -241,6 +247,10 @@ def _solve_chunk(model, tta, dist, n_t, dt, M, k):
     b0 = np.asarray(model.bound.height_array(0.0, tta), dtype=float)
     q = np.zeros((nc, M - 1, ns))
     q[:, :, 0] = _initial(model, b0, y, h)
+    if ns == 2:  # a decision may start in a lapse
+        p_lapsed = model.drift.lapse_at_start()
+        q[:, :, 1] = p_lapsed * q[:, :, 0]
+        q[:, :, 0] *= 1.0 - p_lapsed
     # phase 1: [0, 2 dt] in 2k fine steps; phase 2: coarse BDF2 from the fine q(dt), q(2 dt)
     hf = dt / k
     t_fine = hf * np.arange(1, 2 * k + 1)

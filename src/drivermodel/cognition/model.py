@@ -25,6 +25,8 @@ class Drift(Protocol):
     def rate(self, t: float, ev: GapEvidence) -> float: ...  # [1/s] while attending
     def rate_array(self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike) -> NDArray: ...
     def lapse_rates(self) -> tuple[float, float]: ...  # [1/s] attending->lapsed, lapsed->attending
+    def lapse_noise_factor(self) -> float: ...  # [-] on the noise during a lapse
+    def lapse_at_start(self) -> float: ...  # [-] probability of starting in a lapse
 
 
 class Bound(Protocol):

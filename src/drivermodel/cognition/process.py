@@ -50,6 +50,8 @@ class DecisionProcess:
         self._gated = lapse_on > 0.0
         self._lapse_on = lapse_on  # [1/s]
         self._lapse_off = lapse_off  # [1/s]
+        self._lapse_noise = model.drift.lapse_noise_factor()  # [-] on the noise in a lapse
+        self._start_lapsed = model.drift.lapse_at_start()  # [-] probability
         self._normals: list[float] = []
         self._uniforms: list[float] = []
         self._ni = self._ui = _BLOCK
@@ -83,7 +85,8 @@ class DecisionProcess:
         self.t_go: float | None = None
         self.t_commit: float | None = None
         self.t_response: float | None = None
-        self.attending = True
+        # drawn only for a model that can start in a lapse (other models' streams unchanged)
+        self.attending = not (self._start_lapsed > 0.0 and self._uniform() < self._start_lapsed)
         self.n_rejected = 0
         self.n_gaps = 0
         self._gap_id = _UNSET
@@ -116,6 +119,8 @@ class DecisionProcess:
                 self.attending = True
         a = (self._rate(tau, ev) if self.attending else 0.0) + external_drift
         c = self._sigma(tau, ev)
+        if not self.attending:  # a lapse: no gap evidence, and its noise scaled
+            c *= self._lapse_noise
         x0 = self.x
         x1 = x0 + a * dt + c * math.sqrt(dt) * self._normal()
         self.x = x1
@@ -132,7 +137,7 @@ class DecisionProcess:
             elif x1 <= -u1:
                 hit = -1
                 t_hit = t + dt * _fraction(x0 + u0, (x0 - x1) - (u1 - u0))
-            elif self._bridge:
+            elif self._bridge and c > 0.0:
                 k = -2.0 / (c * c * dt)
                 p_up = math.exp(k * max(u0 - x0, 0.0) * (u1 - x1))
                 p_lo = math.exp(k * max(x0 + u0, 0.0) * (x1 + u1))
