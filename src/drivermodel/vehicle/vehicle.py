@@ -62,7 +62,7 @@ def heading_from_navigational(angle: float) -> float:
 class Vehicle:
     """The ego car. See the module docstring for the model and the integrator.
 
-    Read-only outputs after each :meth:`step` / :meth:`advance` (attributes, [units]):
+    Read-only outputs after each :meth:`step` / :meth:`advance` (properties, [units]):
     ``road_wheel_angle`` [rad], ``steering_wheel_angle`` [rad] (after clipping at lock),
     ``longitudinal_acceleration`` [m/s^2] (dv_x/dt as realised, 0 when braking at rest),
     ``lateral_acceleration`` [m/s^2] (a_y = v_y' + v_x r, body frame, left positive),
