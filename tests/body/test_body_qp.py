@@ -100,3 +100,51 @@ def test_qp_tolerance_on_a_wheel_turn_against_a_tight_solve(two_hands: bool) -> 
     assert not tight.fallback
     err = np.abs(np.array(got) - np.array(ref)).max()
     assert err < 1e-6, err
+
+
+def _box_reference(A: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    n = A.shape[1]
+    ref = minimize(
+        lambda x: x @ x,
+        np.full(n, 0.5),
+        jac=lambda x: 2 * x,
+        constraints=[{"type": "eq", "fun": lambda x: A @ x - b, "jac": lambda x: A}],
+        bounds=[(lo, hi)] * n,
+        method="SLSQP",
+        options={"ftol": 1e-14, "maxiter": 500},
+    )
+    assert ref.success
+    return ref.x
+
+
+def test_upper_bounds_by_screening_give_the_box_optimum() -> None:
+    # The QP is first solved without a <= 1; when that optimum exceeds 1 the full box problem
+    # is solved instead, and the next step starts from the box until no bound is near.
+    rng = np.random.default_rng(11)
+    qp = ActivationQP(8, 2)
+    saturated = None
+    for _ in range(200):  # a feasible instance whose bound-free optimum exceeds 1
+        A = rng.normal(0.0, 20.0, (2, 8))
+        b = A @ np.where(rng.random(8) < 0.25, 1.0, rng.uniform(0.0, 0.5, 8))
+        free = _box_reference(A, b, 0.0, np.inf)
+        if free.max() > 1.05:
+            saturated = (A, b)
+            break
+    assert saturated is not None
+    A, b = saturated
+    a = qp.solve(A, b).copy()
+    assert qp.path == "box" and not qp.fallback
+    np.testing.assert_allclose(a, _box_reference(A, b, 0.0, 1.0), atol=1e-5)
+    assert a.max() == pytest.approx(1.0, abs=1e-6)  # an upper bound is active
+    np.testing.assert_allclose(A @ a, b, atol=1e-6)
+    # the next step goes straight to the box, then back to the bound-free problem
+    qp.solve(A, b)
+    assert qp.path == "box"
+    A2, b2 = _instance(rng, n=8, m=2)
+    b2 = b2 * 0.2  # small activations: no bound near
+    a2 = qp.solve(A2, b2).copy()
+    assert qp.path == "box" and a2.max() < 1.0 - 1e-3
+    a3 = qp.solve(A2, b2).copy()
+    assert qp.path == "relaxed"
+    np.testing.assert_allclose(a3, a2, atol=2e-6)  # two solves, each within 1e-6
+    np.testing.assert_allclose(a3, _box_reference(A2, b2, 0.0, 1.0), atol=1e-5)

@@ -5,13 +5,23 @@
 (a_min: the muscles' minimum activation, 0 by default; with a_min > 0 the floor's force is
 accounted for instead of appearing as an unmodelled torque.)
 
-w_i = 1, or muscle volume (proportional to F_max l_opt) normalised to mean 1. The solver is
-set up once and updated in place each control step (``update`` keeps its allocations and,
-with ``preconditioner_reuse_on_update``, its scaling; piqp is an interior-point method, so it
+w_i = 1, or muscle volume (proportional to F_max l_opt) normalised to mean 1. The solvers are
+set up once and updated in place each control step (``update`` keeps their allocations and,
+with ``preconditioner_reuse_on_update``, their scaling; piqp is an interior-point method, so it
 has no primal-dual warm start beyond this).
 
+Upper bounds by screening (exact). While driving, the upper bounds are rarely active (peak
+activations ~0.3 with one hand), and each costs piqp work in every iteration. So the QP is
+first solved without them (a >= a_min only: 3.2 instead of 4.2 iterations on a wheel turn's
+QPs). If that optimum has every a <= 1, it is feasible for the full problem and therefore its
+optimum (a convex problem whose relaxation's optimum is feasible); otherwise, or if the
+relaxed solve fails, the full box problem is solved. After a solve in which an upper bound is
+active (a > 1 - ``BOX_MARGIN``), the next step goes straight to the full problem, until the
+activations drop below that margin again, so saturation does not cost two solves per step.
+``path`` says which problem gave the answer.
+
 Infeasibility fallback (documented, flagged): when muscles saturate and no a in [0, 1]
-satisfies A a = b, piqp reports primal infeasibility (or fails to converge). Then a second,
+satisfies A a = b, piqp reports primal infeasibility (or fails to converge). Then a third,
 always-feasible problem is solved: least squares on the equality,
     min_a ||A a - b||^2 + eps sum_i w_i a_i^2   s.t.  0 <= a <= 1,
 i.e. the closest torque the muscles can produce; ``fallback`` is set and the residual
@@ -28,6 +38,7 @@ import piqp
 from drivermodel._jit import jit
 
 FALLBACK_EPS = 1e-6  # [(N m)^2] effort weight in the least-squares fallback, relative
+BOX_MARGIN = 1e-3  # [-] an activation above 1 - this keeps the next step on the full box
 _SOLVED = piqp.PIQP_SOLVED
 
 
@@ -45,8 +56,16 @@ def _scale_rows(A, b, A_out, b_out):
 
 
 @jit
-def _clip_and_residual(x_raw, lo, A, b, x_out):
-    """x_out = clip(x_raw, lo, 1); return ||A x_out - b|| [N m]."""
+def _clip_and_residual(x_raw, lo, A, b, x_out, upper):
+    """x_out = clip(x_raw, lo, 1); return ||A x_out - b|| [N m].
+
+    With ``upper`` (a solve without the upper bounds) return -1 instead, writing nothing, if
+    any x_raw > 1: that optimum is not feasible for the full problem.
+    """
+    if upper:
+        for i in range(x_raw.shape[0]):
+            if x_raw[i] > 1.0:
+                return -1.0
     for i in range(x_raw.shape[0]):
         x_out[i] = min(max(x_raw[i], lo[i]), 1.0)
     acc = 0.0
@@ -74,29 +93,31 @@ class ActivationQP:
         self._b = np.zeros(m)
         self._lo = np.full(n, a_min)
         self._hi = np.ones(n)
-        self._set_up = False
-        self._solver = self._new_solver()
+        self._solver = self._new_solver()  # a >= a_min only (screening, see the module doc)
+        self._box = self._new_solver()  # a_min <= a <= 1
         self._fb = self._new_solver()
-        self._fb_set_up = False
+        self._set_up = {"relaxed": False, "box": False, "fallback": False}
+        self._box_next = False  # an upper bound was active at the last step
         self.x = np.zeros(n)
         self.fallback = False  # the last solve used the fallback
         self.residual = 0.0  # [N m] ||A a - b|| of the returned a
         self.status = "solved"  # of the last solve: "solved" or "fallback (<piqp status>)"
+        self.path = ""  # which problem gave the last answer: "relaxed", "box" or "fallback"
 
     @staticmethod
     def _new_solver() -> piqp.DenseSolver:
         s = piqp.DenseSolver()
         s.settings.verbose = False
         # Rows are scaled to unit max coefficient, so the tolerances are in activations. On
-        # the QPs of a 1 s wheel turn (one and two hands), eps_abs = 1e-7 with a fraction to
-        # the boundary tau = 0.999 takes 4.1 / 4.8 iterations on average against 5.2 / 5.9 at
-        # piqp's 1e-8 / 0.99, and the activations stay within 6e-7 of a 1e-11 solve; 1e-6
-        # would save 0.1 iteration more for 1e-5 errors. tests/body/test_body_qp.py holds the
-        # turn's activations to 1e-6 of the tight solve.
-        s.settings.eps_abs = 1e-7
-        s.settings.eps_rel = 1e-8
-        s.settings.eps_duality_gap_abs = 1e-7
-        s.settings.eps_duality_gap_rel = 1e-8
+        # the QPs of a 1 s wheel turn, eps_abs = 5e-8 with a fraction to the boundary tau =
+        # 0.999 takes 3.3 (one hand) / 4.5 (two hands) iterations on average without the upper
+        # bounds, against 5.2 / 5.9 for the full box at piqp's 1e-8 / 0.99, and the activations
+        # stay within 5e-7 of a 1e-11 solve (1e-7 would give 1.1e-6 for 0.06-0.4 iterations
+        # less). tests/body/test_body_qp.py holds the turn's activations to 1e-6 of it.
+        s.settings.eps_abs = 5e-8
+        s.settings.eps_rel = 5e-9
+        s.settings.eps_duality_gap_abs = 5e-8
+        s.settings.eps_duality_gap_rel = 5e-9
         s.settings.tau = 0.999
         s.settings.preconditioner_iter = 0  # rows are already scaled
         s.settings.max_iter = 60
@@ -107,24 +128,45 @@ class ActivationQP:
         """Activations for torque equalities A a = b; flags ``fallback`` if infeasible."""
         # scale each torque row to unit max coefficient (conditioning; same solution)
         _scale_rows(A, b, self._A, self._b)
-        solver = self._solver
-        if self._set_up:
+        if not self._box_next:
+            solver = self._solver
+            if self._set_up["relaxed"]:
+                solver.update(A=self._A, b=self._b)
+            else:
+                inf = np.full(self.n, np.inf)
+                solver.setup(self._P, self._c, self._A, self._b, x_l=self._lo, x_u=inf)
+                self._set_up["relaxed"] = True
+            if solver.solve() == _SOLVED:
+                r = _clip_and_residual(solver.result.x, self._lo, A, b, self.x, True)
+                if r >= 0.0:  # every a <= 1: the optimum of the full problem
+                    self._accept(r, "relaxed")
+                    return self.x
+        solver = self._box
+        if self._set_up["box"]:
             solver.update(A=self._A, b=self._b)
         else:
             solver.setup(self._P, self._c, self._A, self._b, x_l=self._lo, x_u=self._hi)
-            self._set_up = True
+            self._set_up["box"] = True
         status = solver.solve()
         if status == _SOLVED:
-            self.residual = _clip_and_residual(solver.result.x, self._lo, A, b, self.x)
-            if self.fallback:
-                self.fallback = False
-                self.status = "solved"
+            x = solver.result.x
+            self._accept(_clip_and_residual(x, self._lo, A, b, self.x, False), "box")
+            self._box_next = bool(np.max(x) > 1.0 - BOX_MARGIN)
         else:
             x = self._least_squares(A, b)
-            self.residual = _clip_and_residual(x, self._lo, A, b, self.x)
+            self.residual = _clip_and_residual(x, self._lo, A, b, self.x, False)
             self.fallback = True
             self.status = f"fallback ({status.name})"
+            self.path = "fallback"
+            self._box_next = True
         return self.x
+
+    def _accept(self, residual: float, path: str) -> None:
+        self.residual = residual
+        self.path = path
+        if self.fallback:
+            self.fallback = False
+            self.status = "solved"
 
     def _least_squares(self, A: np.ndarray, b: np.ndarray) -> np.ndarray:
         # the objective is divided by max|A|^2 so that it is O(1) whatever the torque scale
@@ -132,10 +174,10 @@ class ActivationQP:
         As, bs = A / scale, b / scale
         P = np.asfortranarray(2.0 * (As.T @ As + FALLBACK_EPS * np.diag(self.weights)))
         c = -2.0 * (As.T @ bs)
-        if not self._fb_set_up:
+        if not self._set_up["fallback"]:
             self._fb.settings.max_iter = 200
             self._fb.setup(P, c, x_l=self._lo, x_u=self._hi)
-            self._fb_set_up = True
+            self._set_up["fallback"] = True
         else:
             self._fb.update(P=P, c=c)
         status = self._fb.solve()
