@@ -44,6 +44,25 @@ DT = 1e-3  # [s] body step
 N_CTRL = 10  # body steps per control step
 
 
+def _drive_turn(body: object, sim_time: float, after_control: object = None) -> int:
+    """Step ``body`` through a 90 deg wheel turn and back (quintic targets, control every
+    N_CTRL body steps), calling ``after_control()`` after each control step; returns the
+    number of control steps that used the QP's fallback."""
+    fallbacks = 0
+    out = quintic(0.1, sim_time / 3, 0.0, math.pi / 2)
+    back = quintic(0.1 + sim_time / 2, sim_time / 3, math.pi / 2, 0.0)
+    for i in range(int(round(sim_time / DT))):
+        if i % N_CTRL == 0:
+            t = body.time
+            body.set_wheel_target(*(out(t) if t < 0.1 + sim_time / 2 else back(t)))
+            body.control(0.0)
+            fallbacks += body.qp_fallback
+            if after_control is not None:
+                after_control()
+        body.step(DT, 0.0)
+    return fallbacks
+
+
 def closed_loop_rtf(sim_time: float, repeats: int = 1, **params: object) -> dict:
     """Real-time factor of the closed loop over a 90 deg turn and back.
 
@@ -57,18 +76,8 @@ def closed_loop_rtf(sim_time: float, repeats: int = 1, **params: object) -> dict
     walls, cpus, fallbacks = [], [], 0
     for _ in range(repeats):
         body = Body(BodyParams(**params))
-        out = quintic(0.1, sim_time / 3, 0.0, math.pi / 2)
-        back = quintic(0.1 + sim_time / 2, sim_time / 3, math.pi / 2, 0.0)
-        n = int(round(sim_time / DT))
-        fallbacks = 0
         t0, c0 = time.perf_counter(), time.process_time()
-        for i in range(n):
-            if i % N_CTRL == 0:
-                t = body.time
-                body.set_wheel_target(*(out(t) if t < 0.1 + sim_time / 2 else back(t)))
-                body.control(0.0)
-                fallbacks += body.qp_fallback
-            body.step(DT, 0.0)
+        fallbacks = _drive_turn(body, sim_time)
         walls.append(time.perf_counter() - t0)
         cpus.append(time.process_time() - c0)
     return {
@@ -96,8 +105,6 @@ def qp_in_loop(sim_time: float, two_hands: bool = False) -> dict:
     from drivermodel.body.params import BodyParams
 
     body = Body(BodyParams(two_hands=two_hands))
-    out = quintic(0.1, sim_time / 3, 0.0, math.pi / 2)
-    back = quintic(0.1 + sim_time / 2, sim_time / 3, math.pi / 2, 0.0)
     solve, clock = body.qp.solve, time.perf_counter
     walls: list[float] = []
     iters: list[int] = []
@@ -109,13 +116,7 @@ def qp_in_loop(sim_time: float, two_hands: bool = False) -> dict:
         return x
 
     body.qp.solve = timed
-    for i in range(int(round(sim_time / DT))):
-        if i % N_CTRL == 0:
-            t = body.time
-            body.set_wheel_target(*(out(t) if t < 0.1 + sim_time / 2 else back(t)))
-            body.control(0.0)
-            iters.append(body.qp._solver.result.info.iter)
-        body.step(DT, 0.0)
+    _drive_turn(body, sim_time, lambda: iters.append(body.qp.iterations))
     us = np.array(walls) * 1e6
     return {
         "median_us": float(np.median(us)),

@@ -13,6 +13,28 @@ def _instance(rng: np.random.Generator, n: int = 18, m: int = 4):
     return A, A @ a_feasible
 
 
+def _slsqp(
+    A: np.ndarray, b: np.ndarray, W: np.ndarray, lo: float, hi: float, x0: float
+) -> np.ndarray:
+    """The QP by scipy's SLSQP: min x^T W x, A x = b, lo <= x <= hi (an independent solver)."""
+    n = A.shape[1]
+    ref = minimize(
+        lambda x: x @ (W * x),
+        np.full(n, x0),
+        jac=lambda x: 2 * W * x,
+        constraints=[{"type": "eq", "fun": lambda x: A @ x - b, "jac": lambda x: A}],
+        bounds=[(lo, hi)] * n,
+        method="SLSQP",
+        options={"ftol": 1e-14, "maxiter": 500},
+    )
+    assert ref.success
+    return ref.x
+
+
+def _box_reference(A: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    return _slsqp(A, b, np.ones(A.shape[1]), lo, hi, x0=0.5)
+
+
 @pytest.mark.parametrize("seed", range(6))
 @pytest.mark.parametrize("weighted", [False, True])
 def test_qp_kkt_and_scipy_agree(seed: int, weighted: bool) -> None:
@@ -34,17 +56,7 @@ def test_qp_kkt_and_scipy_agree(seed: int, weighted: bool) -> None:
     assert np.all(grad[a <= 1e-6] >= -1e-5)  # lower bound multipliers >= 0
     assert np.all(grad[a >= 1 - 1e-6] <= 1e-5)
     # independent solver
-    ref = minimize(
-        lambda x: x @ (W * x),
-        np.full(A.shape[1], 0.3),
-        jac=lambda x: 2 * W * x,
-        constraints=[{"type": "eq", "fun": lambda x: A @ x - b, "jac": lambda x: A}],
-        bounds=[(0, 1)] * A.shape[1],
-        method="SLSQP",
-        options={"ftol": 1e-14, "maxiter": 500},
-    )
-    assert ref.success
-    np.testing.assert_allclose(a, ref.x, atol=1e-5)
+    np.testing.assert_allclose(a, _slsqp(A, b, W, 0.0, 1.0, x0=0.3), atol=1e-5)
 
 
 def test_infeasible_target_uses_flagged_least_squares_fallback() -> None:
@@ -100,21 +112,6 @@ def test_qp_tolerance_on_a_wheel_turn_against_a_tight_solve(two_hands: bool) -> 
     assert not tight.fallback
     err = np.abs(np.array(got) - np.array(ref)).max()
     assert err < 1e-6, err
-
-
-def _box_reference(A: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
-    n = A.shape[1]
-    ref = minimize(
-        lambda x: x @ x,
-        np.full(n, 0.5),
-        jac=lambda x: 2 * x,
-        constraints=[{"type": "eq", "fun": lambda x: A @ x - b, "jac": lambda x: A}],
-        bounds=[(lo, hi)] * n,
-        method="SLSQP",
-        options={"ftol": 1e-14, "maxiter": 500},
-    )
-    assert ref.success
-    return ref.x
 
 
 def test_upper_bounds_by_screening_give_the_box_optimum() -> None:

@@ -93,6 +93,7 @@ class ActivationQP:
         self._b = np.zeros(m)
         self._lo = np.full(n, a_min)
         self._hi = np.ones(n)
+        self._no_upper = np.full(n, np.inf)  # piqp ignores infinite bounds
         self._solver = self._new_solver()  # a >= a_min only (screening, see the module doc)
         self._box = self._new_solver()  # a_min <= a <= 1
         self._fb = self._new_solver()
@@ -103,6 +104,7 @@ class ActivationQP:
         self.residual = 0.0  # [N m] ||A a - b|| of the returned a
         self.status = "solved"  # of the last solve: "solved" or "fallback (<piqp status>)"
         self.path = ""  # which problem gave the last answer: "relaxed", "box" or "fallback"
+        self._tried_relaxed = False  # the last solve tried the bound-free problem first
 
     @staticmethod
     def _new_solver() -> piqp.DenseSolver:
@@ -129,24 +131,16 @@ class ActivationQP:
         # scale each torque row to unit max coefficient (conditioning; same solution)
         _scale_rows(A, b, self._A, self._b)
         if not self._box_next:
-            solver = self._solver
-            if self._set_up["relaxed"]:
-                solver.update(A=self._A, b=self._b)
-            else:
-                inf = np.full(self.n, np.inf)
-                solver.setup(self._P, self._c, self._A, self._b, x_l=self._lo, x_u=inf)
-                self._set_up["relaxed"] = True
+            solver = self._load("relaxed", self._solver, self._no_upper)
+            self._tried_relaxed = True
             if solver.solve() == _SOLVED:
                 r = _clip_and_residual(solver.result.x, self._lo, A, b, self.x, True)
                 if r >= 0.0:  # every a <= 1: the optimum of the full problem
                     self._accept(r, "relaxed")
                     return self.x
-        solver = self._box
-        if self._set_up["box"]:
-            solver.update(A=self._A, b=self._b)
         else:
-            solver.setup(self._P, self._c, self._A, self._b, x_l=self._lo, x_u=self._hi)
-            self._set_up["box"] = True
+            self._tried_relaxed = False
+        solver = self._load("box", self._box, self._hi)
         status = solver.solve()
         if status == _SOLVED:
             x = solver.result.x
@@ -160,6 +154,21 @@ class ActivationQP:
             self.path = "fallback"
             self._box_next = True
         return self.x
+
+    @property
+    def iterations(self) -> int:
+        """piqp iterations the last solve took, over all its attempts (diagnostics)."""
+        n = self._solver.result.info.iter if self._tried_relaxed else 0
+        return n + (self._box.result.info.iter if self.path != "relaxed" else 0)
+
+    def _load(self, key: str, solver: piqp.DenseSolver, x_u: np.ndarray) -> piqp.DenseSolver:
+        """Give ``solver`` this step's scaled rows: set it up on first use, else update it."""
+        if self._set_up[key]:
+            solver.update(A=self._A, b=self._b)
+        else:
+            solver.setup(self._P, self._c, self._A, self._b, x_l=self._lo, x_u=x_u)
+            self._set_up[key] = True
+        return solver
 
     def _accept(self, residual: float, path: str) -> None:
         self.residual = residual

@@ -21,8 +21,21 @@ from drivermodel.cognition._validate import check
 from drivermodel.cognition.evidence import GapEvidence
 
 
+class _AlwaysAttending:
+    """The attention chain of a drift without lapses: never lapsed (see the module doc)."""
+
+    def lapse_rates(self) -> tuple[float, float]:
+        return 0.0, math.inf
+
+    def lapse_noise_factor(self) -> float:
+        return 1.0
+
+    def lapse_at_start(self) -> float:
+        return 0.0
+
+
 @dataclass(frozen=True)
-class DriftConstant:
+class DriftConstant(_AlwaysAttending):
     """A(t) = drift, whatever the gap."""
 
     drift: float = 0.0  # [1/s]
@@ -36,18 +49,9 @@ class DriftConstant:
     def rate_array(self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike) -> NDArray:
         return np.broadcast_to(np.float64(self.drift), np.broadcast(t, tta, distance).shape)
 
-    def lapse_rates(self) -> tuple[float, float]:
-        return 0.0, math.inf
-
-    def lapse_noise_factor(self) -> float:
-        return 1.0
-
-    def lapse_at_start(self) -> float:
-        return 0.0
-
 
 @dataclass(frozen=True)
-class DriftGap:
+class DriftGap(_AlwaysAttending):
     """A(t) = alpha (TTA(t) + beta d(t) - theta): Zgonnikov, Abbink & Markkula (2022).
 
     The generalised gap TTA + beta d saturates at ``gap_cap`` (so "no road user", inf, gives a
@@ -80,15 +84,6 @@ class DriftGap:
     def rate_array(self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike) -> NDArray:
         g = np.minimum(np.asarray(tta) + self.beta * np.asarray(distance), self.gap_cap)
         return np.broadcast_to(self.alpha * (g - self.theta), np.broadcast(t, tta, distance).shape)
-
-    def lapse_rates(self) -> tuple[float, float]:
-        return 0.0, math.inf
-
-    def lapse_noise_factor(self) -> float:
-        return 1.0
-
-    def lapse_at_start(self) -> float:
-        return 0.0
 
 
 @dataclass(frozen=True)

@@ -93,6 +93,7 @@ def simulate(
     ego_collision = None
     n_steps = 0
     handed_back = False
+    body_step, vehicle_step = driver.body_step, vehicle.step  # bound once: the inner loop
 
     def record(t: float, snap: Any) -> None:
         st = vehicle.state
@@ -170,7 +171,6 @@ def simulate(
             if driver.has_body:
                 sat = vehicle.self_aligning_torque
                 pedal = driver.pedal
-                body_step, vehicle_step = driver.body_step, vehicle.step
                 for _ in range(n_body):
                     sat = vehicle_step(body_step(dt_b, sat), pedal, dt_b)
             else:
