@@ -46,6 +46,26 @@ def test_presets_and_validation() -> None:
         validate_driver("coupled", {"x_on": 2.0, "x_full": 1.0})
 
 
+@pytest.mark.parametrize(
+    ("override", "field"),
+    [
+        ({"cognition": {"lapse_noise": 2.0}}, "driver.params.cognition.drift.lapse_noise"),
+        ({"cognition": {"no_such": 1.0}}, "driver.params.cognition.no_such"),
+        ({"phenotype": "reckless"}, "driver.params.phenotype"),
+        ({"body": {"no_such": 1.0}}, "driver.params.body.no_such"),
+    ],
+)
+def test_bad_component_overrides_are_errors_of_the_scenario_file(override, field) -> None:
+    # resolved when the scenario is loaded, not first inside a run
+    params = {"preset": "distracted-weak", **override}
+    with pytest.raises(InputError) as err:
+        validate_driver("coupled", params, Path("s.toml"))
+    assert err.value.file == "s.toml" and err.value.field == field
+    with pytest.raises(InputError) as err:
+        load_scenario(TWOWAY, {f"driver.params.{k}": v for k, v in params.items()})
+    assert err.value.field == field and err.value.file.endswith("coupled_twoway.toml")
+
+
 # ----------------------------------------------------------------------- reduces-to
 def test_without_coupling_the_decision_does_not_depend_on_the_body(tmp_path: Path) -> None:
     common = {"run.seed": FINDING_SEED, "run.duration": 9.0, "driver.params.k_couple": 0.0}

@@ -54,10 +54,14 @@ def validate_driver(name: str, params: dict[str, Any], file: Path | None = None)
     if name not in reg:
         raise InputError(file, "driver.name", name, f"one of {', '.join(sorted(reg))}")
     try:
-        return reg[name].params.model_validate(params)
+        typed = reg[name].params.model_validate(params)
     except ValidationError as err:
         fields = list(reg[name].params.model_fields)
         raise from_validation_error(err, file, "driver.params.", fields) from None
+    check = getattr(typed, "check_components", None)  # a driver's deeper parameter checks
+    if check is not None:
+        check(file)
+    return typed
 
 
 def make_driver(name: str, params: dict[str, Any], ctx: Any) -> Any:

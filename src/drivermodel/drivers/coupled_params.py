@@ -6,11 +6,13 @@ See :mod:`drivermodel.drivers.coupled` for the driver itself.
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from drivermodel.body.params import BodyParams
+from drivermodel.errors import InputError
 
 #: [1/s per unit of summed activation] body -> cognition coupling strengths (Fig 9-10 "weak",
 #: "strong"); the paper gives no values. The left-minus-right activation difference in a turn
@@ -104,6 +106,26 @@ class CoupledParams(BaseModel):
     @property
     def k(self) -> float:
         return self.k_couple if self.k_couple is not None else COUPLING[self.coupling_name]
+
+    def check_components(self, file: str | Path | None) -> None:
+        """Resolve the decision phenotype with its overrides, and the body overrides' names, so
+        that a bad one is an input error of the scenario file rather than a failed run.
+
+        (The body's value checks need the compiled body and run when the driver is built.)
+        """
+        from drivermodel.cognition import get_phenotype
+
+        try:
+            get_phenotype(self.phenotype_name, **self.cognition)
+        except InputError as err:
+            if not err.file.startswith("<"):  # an error inside a phenotype file: keep it
+                raise
+            field = "phenotype" if err.field == "phenotype" else f"cognition.{err.field}"
+            raise InputError(file, f"driver.params.{field}", err.value, err.accepted) from None
+        names = {f.name for f in dataclasses.fields(BodyParams)}
+        for key, value in self.body.items():
+            if key not in names:
+                raise InputError(file, f"driver.params.body.{key}", value, "a field of BodyParams")
 
     def body_params(self, control_step: float) -> BodyParams:
         name = self.body_phenotype or self.preset.partition("-")[0]
