@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -44,9 +45,34 @@ try:
     from numba import njit as _njit
 
     HAVE_NUMBA = True
+    from numba.core import event as _event
+
+    class _CompileNotice(_event.Listener):
+        """Says once per process, on stderr, that numba compiles (not loads) our kernels."""
+
+        said = False
+
+        def on_start(self, event: Any) -> None:
+            py_func = getattr(event.data.get("dispatcher"), "py_func", None)
+            if not _CompileNotice.said and getattr(py_func, "__module__", "").startswith(
+                "drivermodel"
+            ):
+                _CompileNotice.said = True
+                print("compiling the muscle kernels (first run only)...", file=sys.stderr)
+
+        def on_end(self, event: Any) -> None:
+            pass
+
+    # numba fires "numba:compile" only after a cache miss, so a cache load says nothing
+    _event.register("numba:compile", _CompileNotice())
 except ImportError:  # pragma: no cover - depends on the environment
     _njit = None
     HAVE_NUMBA = False
+
+
+def compiled_here() -> bool:
+    """Whether this process compiled (not loaded from the cache) any of the package's kernels."""
+    return HAVE_NUMBA and _CompileNotice.said
 
 
 def jit(func: Callable[..., Any]) -> Callable[..., Any]:

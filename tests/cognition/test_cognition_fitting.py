@@ -19,16 +19,13 @@ from drivermodel.errors import InputError
 
 HERE = Path(__file__).parent
 DATA = HERE / "data" / "left_turn_trials_7subj.csv"
-REPO = HERE.parent.parent
-SHARED = REPO.parent / "shared" / "data" / "gap_acceptance" / "left_turn_trials_7subj.csv"
+#: SHA-256 of the published file (the project's data folder's gap_acceptance copy, checked
+#: equal to it when copied; see data/README.md): the copy here is that file, byte for byte
 SHA256 = "12021eabc787065e487c7f411b9ebdcc596f6aa2af476511e80c3159a5df303b"
 
 
-def test_data_copy_matches_shared():
+def test_data_copy_is_the_published_file():
     assert hashlib.sha256(DATA.read_bytes()).hexdigest() == SHA256
-    if not SHARED.exists():
-        pytest.skip(f"sibling data folder not present: {SHARED}")
-    assert SHARED.read_bytes() == DATA.read_bytes()
 
 
 def test_load_trials_applies_the_papers_exclusions():

@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 
 from drivermodel.errors import InputError
 
 #: subcommand modules, in the order ``--help`` lists them
-SUBCOMMANDS = ("run", "plot", "view", "fit", "batch", "report")
+SUBCOMMANDS = ("warmup", "run", "plot", "view", "fit", "batch", "report")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -25,7 +26,27 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     for name in SUBCOMMANDS:
         importlib.import_module(f"drivermodel.cli.{name}").add_parser(sub)
+    # the subcommands' descriptions are their module docstrings (reStructuredText for the
+    # API docs); a terminal gets plain text
+    for action in sub._choices_actions:
+        action.help = plain_text(action.help)
+    for p in sub.choices.values():
+        p.description = plain_text(p.description)
+        for action in p._actions:
+            action.help = plain_text(action.help)
     return parser
+
+
+_ROLE = re.compile(r":[a-z]+:`~?([^`]+)`")  # :mod:`x` -> x
+_LITERAL = re.compile(r"``(.+?)``|`([^`]+)`", re.S)  # ``x`` or `x` -> x
+
+
+def plain_text(text: str | None) -> str | None:
+    """``text`` without reStructuredText markup (roles, literals), for ``--help``."""
+    if text is None:
+        return None
+    text = _ROLE.sub(r"\1", text)
+    return _LITERAL.sub(lambda m: m.group(1) or m.group(2), text)
 
 
 def main(argv: list[str] | None = None) -> int:

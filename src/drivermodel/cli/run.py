@@ -3,9 +3,21 @@
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
+#: the default scenario, relative to the working directory (a clone of the repository); from
+#: anywhere else the same scenario shipped in the package (``drivermodel/demo/``) is run
 DEFAULT_SCENARIO = Path("scenarios/allway_stop.toml")
+
+
+def default_scenario() -> Path:
+    """``scenarios/allway_stop.toml`` if it is here, else the package's copy of it."""
+    if DEFAULT_SCENARIO.is_file():
+        return DEFAULT_SCENARIO
+    from drivermodel.cli.warmup import packaged_demo
+
+    return packaged_demo()
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -14,8 +26,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "scenario",
         nargs="?",
         type=Path,
-        default=DEFAULT_SCENARIO,
-        help=f"scenario TOML file (default: {DEFAULT_SCENARIO})",
+        default=None,
+        help=f"scenario TOML file (default: {DEFAULT_SCENARIO} if it exists in the working "
+        "directory, else the same demo scenario shipped with the package)",
     )
     p.add_argument("--out", type=Path, default=Path("runs"), help="output folder (default: runs/)")
     p.add_argument("--seed", type=int, default=None, help="override the scenario's seed")
@@ -30,12 +43,24 @@ def _fmt(v: object, unit: str = "", digits: int = 2) -> str:
     return f"{v}{unit}"
 
 
+def _gap_text(s: dict) -> str:
+    """The accepted gap; a go with no conflicting road user in sight has no gap (TTA inf)."""
+    tta = s.get("accepted_gap_tta")
+    if s.get("went") and isinstance(tta, float) and math.isinf(tta):
+        return "accepted gap: none, no conflicting road user when it went"
+    return f"accepted gap {_fmt(tta, ' s')} / {_fmt(s.get('accepted_gap_distance'), ' m', 1)}"
+
+
 def main(args: argparse.Namespace) -> int:
     from drivermodel.scenario import load_scenario
     from drivermodel.sim import run_scenario
 
     overrides = {"run.seed": args.seed} if args.seed is not None else None
-    scenario = load_scenario(args.scenario, overrides)
+    path = args.scenario
+    if path is None:
+        path = default_scenario()
+        print(f"scenario: {path} (the default)")
+    scenario = load_scenario(path, overrides)
     result = run_scenario(scenario, args.out)
     s = result.summary
     print(f"run {s['run_id']}: {result.status} ({result.message})")
@@ -46,9 +71,7 @@ def main(args: argparse.Namespace) -> int:
         )
         print(
             f"  went: {s.get('went')}  wait {_fmt(s.get('wait_time'), ' s')}  decision "
-            f"{_fmt(s.get('decision_time'), ' s')}  accepted gap "
-            f"{_fmt(s.get('accepted_gap_tta'), ' s')} / "
-            f"{_fmt(s.get('accepted_gap_distance'), ' m', 1)}"
+            f"{_fmt(s.get('decision_time'), ' s')}  {_gap_text(s)}"
         )
         print(
             f"  collision: {s.get('collision_sumo')}  exit edge reached: "

@@ -1,9 +1,10 @@
 """The one owner of SUMO (libsumo): session, ego hand-off, stop arbitration, perception.
 
-Importing this package does not import libsumo or look up SUMO; a ``TrafficSession`` does so
-when it starts.
+Importing this package does not import libsumo; a ``TrafficSession`` does so when it starts.
+It sets ``SUMO_HOME`` to the eclipse-sumo wheel's folder (:mod:`._sumo_home`).
 """
 
+from drivermodel.traffic import _sumo_home  # noqa: F401  (first: before sumolib/libsumo)
 from drivermodel.traffic.config import (
     EgoSpec,
     FlowSpec,

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import opensim as osim
 
-MODEL = Path(__file__).resolve().parents[3] / ".." / "shared" / "data" / "opensim_arm26"
+MODEL = Path(__file__).resolve().parent  # arm26.osim beside this script (see PROVENANCE.md)
 NAMES = ["TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA"]
 GRID_SHOULDER = [0.2 * k for k in range(14)]  # [rad] 0 .. 2.6
 GRID_ELBOW = [0.2 + 0.4 * k for k in range(6)]  # [rad] 0.2 .. 2.2
