@@ -121,14 +121,13 @@ def test_run_with_no_argument_in_the_repository_uses_its_scenario(tmp_path):
 
 
 # --- warm-up --------------------------------------------------------------------------------
-def test_warm_up_leaves_the_kernels_cached(tmp_path):
+def test_warm_up_runs_and_says_what_it_did(tmp_path):
     out = _cli(["warm-up"], tmp_path)
     assert out.returncode == 0, out.stderr
-    assert re.search(r"muscle kernels are (compiled and cached|already cached) in \S+", out.stdout)
-    # a second warm-up in a new process loads every kernel from the cache
-    again = _cli(["warm-up"], tmp_path)
-    assert again.returncode == 0, again.stderr
-    assert "already cached" in again.stdout and "compiling" not in again.stderr
+    m = re.search(r"muscle kernels are (compiled and cached|already cached) in \S+", out.stdout)
+    assert m, out.stdout
+    # it said "compiling" on stderr exactly when it compiled
+    assert ("compiling the muscle kernels" in out.stderr) == (m.group(1) == "compiled and cached")
 
 
 @pytest.mark.slow
@@ -138,10 +137,14 @@ def test_warm_up_compiles_once_and_a_coupled_run_then_compiles_nothing(tmp_path)
     assert first.returncode == 0, first.stderr
     assert "compiling the muscle kernels (first run only)..." in first.stderr
     assert "compiled and cached" in first.stdout
-    # the demo batch's base scenario (two arms, coupled) needs nothing more
+    # the demo batch's base scenario (two arms, coupled; its QP takes the fallback path, which
+    # the warm-up's own run does not) needs nothing more
     run = _cli(["run", str(REPO / "scenarios/coupled_allway.toml"), "--out", "o"], tmp_path, env)
     assert run.returncode == 0, run.stderr
     assert "compiling" not in run.stderr, run.stderr
+    again = _cli(["warm-up"], tmp_path, env)
+    assert again.returncode == 0, again.stderr
+    assert "already cached" in again.stdout and "compiling" not in again.stderr
 
 
 # --- nothing outside the repository ---------------------------------------------------------
