@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from drivermodel.traffic.network import turn_path
-from drivermodel.traffic.session import junction_node
+from drivermodel.traffic.site import junction_node
 from drivermodel.vehicle.path import Path as VPath
 
 BUILD = Path(__file__).resolve().parents[2] / "sumo_net" / "build.py"

@@ -296,9 +296,9 @@ def warm_up() -> float:
     import drivermodel.drivers.coupled  # noqa: F401  (imports the body and cognition)
     import drivermodel.metrics  # noqa: F401
     from drivermodel.body import Body, BodyParams
-    from drivermodel.traffic.session import _ls
+    from drivermodel.traffic.sumo import libsumo
 
-    _ls()  # libsumo
+    libsumo()
 
     body = Body(BodyParams())
     body.set_wheel_target(0.0)

@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 from drivermodel.traffic import session as _session
-from drivermodel.traffic import sumo_setup
+from drivermodel.traffic import sumo, sumo_setup
 from drivermodel.traffic.config import TrafficConfig, exit_edge, read_net
 
 
@@ -24,10 +24,17 @@ def sumo_alone_wall_time(config: TrafficConfig, duration: float) -> float:
 
     Raises RuntimeError if a TrafficSession is open (one libsumo simulation per process).
     """
-    if _session._active is not None:
-        raise RuntimeError("a TrafficSession is open: close it before running SUMO alone")
-    ls = _session._ls()
-    os.environ["SUMO_HOME"] = _session._sumo_home()
+    owner = object()
+    sumo.claim(owner, "a TrafficSession is open: close it before running SUMO alone")
+    try:
+        return _run_alone(config, duration)
+    finally:
+        sumo.release(owner)
+
+
+def _run_alone(config: TrafficConfig, duration: float) -> float:
+    ls = sumo.libsumo()
+    os.environ["SUMO_HOME"] = sumo.sumo_home()
     net = str(Path(config.net_file).resolve())
     tmp = Path(tempfile.mkdtemp(prefix="drivermodel_sumo_alone_"))
     try:
