@@ -49,7 +49,7 @@ def run_session(cfg: TrafficConfig, steps: int) -> dict[str, list[float]]:
         for k in range(steps):
             v = 5.0 if k > steps // 2 else 0.0
             s += v * cfg.step_length
-            x, y = path.xy_at(s)
+            x, y = path.point_at(s, ends="clamp")
             h = path.heading_at(s)
             handed = ts.hand_back()
             t0 = pc()

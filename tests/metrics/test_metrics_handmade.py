@@ -11,8 +11,8 @@ import pytest
 from drivermodel.metrics import MetricParams, compute_run_metrics, conflict_table, foe_conflicts
 from drivermodel.metrics.footprint import (
     convex_overlap,
+    distance_to_polyline,
     points_in_polygon,
-    polyline_offset,
     rect_corners,
     rects_hit_polygon,
 )
@@ -112,11 +112,10 @@ def test_polygon_hits_including_nonconvex():
     assert rects_hit_polygon(bar, ell).tolist() == [True]
 
 
-def test_polyline_offset_sign_and_arclength():
+def test_distance_to_polyline_clamps_the_ends():
     line = [[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]
-    off, s = polyline_offset(np.array([[5.0, 1.0], [5.0, -2.0], [11.0, 5.0]]), line)
-    np.testing.assert_allclose(off, [1.0, -2.0, -1.0])
-    np.testing.assert_allclose(s, [5.0, 5.0, 15.0])
+    pts = np.array([[5.0, 1.0], [5.0, -2.0], [11.0, 5.0], [-3.0, 4.0]])
+    np.testing.assert_allclose(distance_to_polyline(pts, line), [1.0, 2.0, 1.0, 5.0])
 
 
 # --- PET -----------------------------------------------------------------------------------

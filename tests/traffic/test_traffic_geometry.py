@@ -1,4 +1,4 @@
-"""Polyline and polygon operations against closed forms."""
+"""Polygon and footprint operations against closed forms (projection: tests/test_polyline.py)."""
 
 from __future__ import annotations
 
@@ -13,36 +13,6 @@ from drivermodel.traffic import geometry as geo
 def test_arclength_of_a_right_triangle_path() -> None:
     xy = np.array([[0.0, 0.0], [3.0, 0.0], [3.0, 4.0]])
     np.testing.assert_allclose(geo.arclength(xy), [0.0, 3.0, 7.0])
-
-
-def test_project_signed_offset_left_positive() -> None:
-    xy = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]])
-    s_nodes = geo.arclength(xy)
-    assert geo.project(xy, s_nodes, 4.0, 1.5) == pytest.approx((4.0, 1.5))
-    assert geo.project(xy, s_nodes, 4.0, -2.0) == pytest.approx((4.0, -2.0))
-    # second leg heads north: east of it is to the right
-    assert geo.project(xy, s_nodes, 11.0, 5.0) == pytest.approx((15.0, -1.0))
-    # off the ends the end segments are extended
-    assert geo.project(xy, s_nodes, -3.0, 0.0) == pytest.approx((-3.0, 0.0))
-    assert geo.project(xy, s_nodes, 10.0, 12.0) == pytest.approx((22.0, 0.0))
-
-
-def test_fast_projector_equals_vectorised_projection() -> None:
-    rng = np.random.default_rng(3)
-    t = np.linspace(0.0, math.pi / 2, 9)
-    xy = np.column_stack([10 * np.cos(t), 10 * np.sin(t)])
-    s_nodes = geo.arclength(xy)
-    fast = geo.FastProjector(xy, s_nodes)
-    for x, y in rng.uniform(-5, 15, size=(200, 2)):
-        assert fast(x, y) == pytest.approx(geo.project(xy, s_nodes, x, y), abs=1e-9)
-
-
-def test_point_and_heading_on_polyline() -> None:
-    xy = np.array([[0.0, 0.0], [0.0, 5.0], [-5.0, 5.0]])
-    s_nodes = geo.arclength(xy)
-    np.testing.assert_allclose(geo.point_at(xy, s_nodes, 7.0), [-2.0, 5.0])
-    assert geo.heading_at(xy, s_nodes, 2.0) == pytest.approx(math.pi / 2)
-    assert geo.heading_at(xy, s_nodes, 7.0) == pytest.approx(math.pi)
 
 
 def test_clip_convex_squares_and_disjoint() -> None:

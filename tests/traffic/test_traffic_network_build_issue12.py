@@ -9,9 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from drivermodel.polyline import Polyline
 from drivermodel.traffic.network import turn_path
 from drivermodel.traffic.site import junction_node
-from drivermodel.vehicle.path import Path as VPath
 
 BUILD = Path(__file__).resolve().parents[2] / "sumo_net" / "build.py"
 
@@ -33,7 +33,7 @@ def test_rebuild_reproduces_committed_net(name: str, tmp_path: Path) -> None:
 
 
 def _min_radius(net: Path, approach: str, exit_: str) -> float:
-    k = np.abs(VPath(turn_path(net, approach, exit_).xy).curvature())
+    k = np.abs(Polyline(turn_path(net, approach, exit_).xy).curvature())
     return float(1.0 / k.max())
 
 

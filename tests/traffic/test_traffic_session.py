@@ -429,7 +429,7 @@ def test_minor_road_foe_yields_to_the_major_road_ego(net) -> None:
         both_in_zone_steps = 0
         for _ in range(200):
             s += 5.0 * ts.config.step_length
-            x, y = ts.ego_path.xy_at(s)
+            x, y = ts.ego_path.point_at(s, ends="clamp")
             ts.move_ego(x, y, ts.ego_path.heading_at(s), 5.0)
             ts.step()
             ego_entered = ego_entered or s >= zone.ego_s_entry

@@ -37,7 +37,7 @@ def test_gap_accepting_ego_in_heavy_traffic(net, variant, approach, major, minor
                 v = min(8.0, v + 2.0 * cfg.step_length)  # [m/s] 2 m/s^2 up to 8 m/s
                 s += v * cfg.step_length
             if not ts.hand_back():
-                x, y = path.xy_at(s)
+                x, y = path.point_at(s, ends="clamp")
                 ts.move_ego(x, y, path.heading_at(s), v)
             ts.step()
             assert len(ts.foes()) == len(ts.foe_path_states())

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from drivermodel.polyline import Polyline, as_polyline
 from drivermodel.vehicle.control import (
     SpeedController,
     SpeedProfile,
@@ -15,7 +16,6 @@ from drivermodel.vehicle.control import (
     pure_pursuit,
 )
 from drivermodel.vehicle.params import VehicleParams
-from drivermodel.vehicle.path import Path, as_path
 from drivermodel.vehicle.state import VehicleState
 from drivermodel.vehicle.vehicle import Vehicle
 
@@ -39,7 +39,7 @@ def left_turn(radius: float = 12.0, approach: float = 30.0, exit_len: float = 40
 def drive(xy, steer, v_target, t_end, start=(0.0, -30.0, math.pi / 2, 0.0), params=P):
     """Closed loop at the sim's rates: controller every 10 ms, vehicle every 1 ms. Returns the
     car and the (s, lateral offset) of its CG along the path at each control step."""
-    path = Path(xy)
+    path = Polyline(xy)
     v = Vehicle(params, VehicleState(*start, 0.0, 0.0))
     speed = SpeedController(params)
     n_body = round(DT_CONTROL / DT_BODY)
@@ -54,7 +54,7 @@ def drive(xy, steer, v_target, t_end, start=(0.0, -30.0, math.pi / 2, 0.0), para
 
 # -- path geometry -------------------------------------------------------------------------
 def test_path_projection_and_points():
-    p = Path(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]))
+    p = Polyline(np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]]))
     assert p.length == pytest.approx(20.0)
     assert p.project(4.0, 1.5) == pytest.approx((4.0, 1.5))  # left of an eastward segment
     assert p.project(11.0, 6.0) == pytest.approx((16.0, -1.0))  # right of the northward one
@@ -67,7 +67,7 @@ def test_path_projection_and_points():
 
 def test_goal_point_is_at_lookahead_distance():
     xy = left_turn()
-    p = Path(xy)
+    p = Polyline(xy)
     for x, y in ((0.3, -5.0), (-2.0, 3.0), (-8.0, 10.5), (-30.0, 12.2)):
         s0, _ = p.project(x, y)
         for ld in (2.0, 4.0, 9.0):
@@ -81,16 +81,16 @@ def test_curvature_of_a_circle():
     th = np.linspace(0.0, 1.5, 40)
     for radius, sign in ((12.0, 1.0), (30.0, -1.0)):
         xy = np.c_[radius * np.cos(th), sign * radius * np.sin(th)]  # sign: CCW or CW
-        k = Path(xy).curvature()
+        k = Polyline(xy).curvature()
         assert k[1:-1] == pytest.approx(np.full(38, sign / radius), rel=1e-9)
 
 
 def test_as_path_cache_follows_content():
     xy = left_turn()
-    a = as_path(xy)
-    assert as_path(xy) is a
-    xy[:, 0] += 1.0  # changed in place: a new Path
-    b = as_path(xy)
+    a = as_polyline(xy)
+    assert as_polyline(xy) is a
+    xy[:, 0] += 1.0  # changed in place: a new Polyline
+    b = as_polyline(xy)
     assert b is not a and b.xy[0, 0] == pytest.approx(1.0)
 
 
@@ -104,7 +104,7 @@ def test_pure_pursuit_on_a_circle_kinematic_has_zero_error(lookahead):
     radius = 15.0
     th = np.arange(0.0, 2 * math.pi, 0.2 / radius)
     xy = np.c_[radius * np.sin(th), radius - radius * np.cos(th)]  # CCW from (0,0), heading +x
-    p = Path(xy)
+    p = Polyline(xy)
     v = Vehicle(P, VehicleState(P.lr, 0.5, 0.0, 0.8, 0.0, 0.0))  # rear axle 0.5 m left of it
     for _ in range(4000):  # 40 s, 32 m: a third of the circle
         v.advance(pure_pursuit(v.state, p, lookahead, P) * P.steering_ratio, 0.0, DT_BODY, 10)
@@ -119,7 +119,7 @@ def test_pure_pursuit_on_a_circle_at_speed():
     radius = 15.0
     th = np.arange(0.0, 2 * math.pi, 0.5 / radius)
     xy = np.c_[radius * np.sin(th), radius - radius * np.cos(th)]
-    p = Path(xy)
+    p = Polyline(xy)
     v = Vehicle(P, VehicleState(P.lr, 0.0, 0.0, 7.0, 0.0, 0.0))
     errs = []
     for k in range(600):  # 6 s, 42 m
@@ -135,7 +135,7 @@ def test_pure_pursuit_left_turn_from_rest():
     # stated tolerance: CG within 0.25 m of the path with a 4 m look-ahead at 6 m/s on a
     # 12 m radius left turn; ends aligned on the exit
     xy = left_turn()
-    p = Path(xy)
+    p = Polyline(xy)
     v, track = drive(xy, lambda st: pure_pursuit(st, p, 4.0, P), 6.0, 20.0)
     inside = track[track[:, 0] < p.length]
     assert np.max(np.abs(inside[:, 1])) < 0.25
@@ -146,7 +146,7 @@ def test_pure_pursuit_left_turn_from_rest():
 def test_pure_pursuit_right_turn_mirrors_left_turn():
     xy = left_turn()
     mirrored = xy * np.array([-1.0, 1.0])
-    pl, pr = Path(xy), Path(mirrored)
+    pl, pr = Polyline(xy), Polyline(mirrored)
     vl, tl = drive(xy, lambda st: pure_pursuit(st, pl, 4.0, P), 6.0, 8.0)
     vr, tr = drive(
         mirrored,
@@ -173,7 +173,7 @@ def test_pure_pursuit_past_the_end_drives_straight():
 def test_two_point_left_turn(radius, speed):
     # stated tolerance: CG within 0.25 m of the path on 10-15 m radius left turns at 4-7 m/s
     xy = left_turn(radius=radius)
-    p = Path(xy)
+    p = Polyline(xy)
     tp = TwoPointSteering(P)
     v, track = drive(xy, lambda st: tp.steer(st, p, DT_CONTROL), speed, 20.0)
     inside = track[track[:, 0] < p.length]
@@ -186,7 +186,7 @@ def test_two_point_with_highway_gains_cuts_the_corner():
     # Salvucci 2006's highway gains with an 8 m near point: the car cuts a 12 m left turn by
     # more than 2 m (inside, positive offset), as the TwoPointGains docstring states
     xy = left_turn(radius=12.0)
-    p = Path(xy)
+    p = Polyline(xy)
     g = TwoPointGains(
         k_far=16.0, k_near=4.0, k_integral=3.0, near_distance=8.0, far_min_distance=10.0
     )
@@ -210,7 +210,7 @@ def test_two_point_corrects_a_lateral_offset_on_a_straight():
     # (k_I theta_nmax = 0.21 rad/s of steering wheel): slow (~0.04 m/s at first) but without
     # overshoot, as in the model
     xy = np.array([[0.0, -50.0], [0.0, 600.0]])
-    p = Path(xy)
+    p = Polyline(xy)
     tp = TwoPointSteering(P)
     start = (1.0, -50.0, math.pi / 2, 8.0)
     _, track = drive(xy, lambda st: tp.steer(st, p, DT_CONTROL), 10.0, 40.0, start)
@@ -241,7 +241,7 @@ def test_speed_controller_reaches_and_holds_target():
 def test_speed_profile_for_a_turn():
     xy = left_turn(radius=12.0)
     prof = SpeedProfile(xy, v_max=13.9, lateral_accel=3.0, accel=2.0, decel=3.0, v_start=0.0)
-    p = Path(xy)
+    p = Polyline(xy)
     mid = 30.0 + 0.25 * math.pi * 12.0  # middle of the arc
     v_turn, _ = prof.target(mid)
     assert v_turn == pytest.approx(math.sqrt(3.0 * 12.0), rel=1e-6)  # v = sqrt(a_y R)

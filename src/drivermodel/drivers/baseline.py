@@ -19,6 +19,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from drivermodel.drivers.approach import Approach, StopStyle, judge_gap
 from drivermodel.drivers.base import DriverContext
+from drivermodel.polyline import Polyline
 from drivermodel.traffic import ConflictObservation, PerceptionSnapshot
 from drivermodel.vehicle.control import (
     SpeedController,
@@ -26,7 +27,6 @@ from drivermodel.vehicle.control import (
     pedal_for_acceleration,
     pure_pursuit,
 )
-from drivermodel.vehicle.path import Path
 from drivermodel.vehicle.vehicle import Vehicle
 
 
@@ -73,7 +73,7 @@ class BaselineDriver:
         self._speed = SpeedController(ctx.vehicle)
         self._two_point = TwoPointSteering(ctx.vehicle) if params.steering == "two_point" else None
         self._target_speed = 0.0
-        self._path = Path(ctx.path_xy)
+        self._path = Polyline(ctx.path_xy)
         # the critical-gap rule trusts the rules: a yielding road user never makes the gap
         self.style = StopStyle(
             approach_speed=params.approach_speed,

@@ -82,9 +82,9 @@ from drivermodel.drivers.base import DriverContext
 from drivermodel.drivers.coupled_params import CoupledParams
 from drivermodel.drivers.steering_preview import CurvaturePreview
 from drivermodel.errors import InputError
+from drivermodel.polyline import Polyline
 from drivermodel.traffic import ConflictObservation, PerceptionSnapshot
 from drivermodel.vehicle.control import SpeedController, pedal_for_acceleration, pure_pursuit
-from drivermodel.vehicle.path import Path
 from drivermodel.vehicle.vehicle import Vehicle
 
 GOAL_LAG = 0.3  # [rad] a wheel lagging its target more than this plans the regrips for it
@@ -158,7 +158,7 @@ class CoupledDriver:
         self.x_rel = 0.0  # [-] decision variable in go_reference units
         self._evidence = GapEvidence(math.inf, math.inf)
         self._first: Any = None
-        self._path = Path(ctx.path_xy)
+        self._path = Polyline(ctx.path_xy)
         self.time_at_max = 0.0  # [s] with the go signal at 1 while turning in the junction
         self._speed = SpeedController(ctx.vehicle)
         self._sat = 0.0

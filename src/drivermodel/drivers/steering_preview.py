@@ -23,8 +23,8 @@ import math
 
 import numpy as np
 
+from drivermodel.polyline import Polyline
 from drivermodel.vehicle.params import VehicleParams
-from drivermodel.vehicle.path import Path
 
 RESAMPLE = 0.25  # [m] curvature grid along the path
 LONG_SEGMENT = 10.0  # [m] longer lane-shape segments are straights, not curve samples
@@ -33,7 +33,7 @@ LONG_SEGMENT = 10.0  # [m] longer lane-shape segments are straights, not curve s
 class CurvaturePreview:
     """The reference path's smoothed curvature and the steering law of the module docstring."""
 
-    def __init__(self, path: Path, vehicle: VehicleParams) -> None:
+    def __init__(self, path: Polyline, vehicle: VehicleParams) -> None:
         self.path = path
         self.vehicle = vehicle
         s = np.arange(0.0, path.length, RESAMPLE)

@@ -10,6 +10,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from drivermodel.polyline import Polyline
+
 Array = NDArray[np.float64]
 
 #: corner order of a footprint: front-left, rear-left, rear-right, front-right (counter-clockwise)
@@ -95,34 +97,8 @@ def rects_hit_polygon(rects: Array, poly: ArrayLike) -> NDArray[np.bool_]:
     return hit
 
 
-def polyline_offset(points: Array, line: ArrayLike) -> tuple[Array, Array]:
-    """Signed lateral offset and arclength of ``points`` (N, 2) relative to a polyline (K, 2).
-
-    Returns ``(offset, s)`` [m]: the distance to the nearest point of the polyline, positive to
-    the left of its direction of travel, and the arclength of that nearest point.
-    """
-    line = np.asarray(line, dtype=float)
-    a, b = line[:-1], line[1:]
-    ab = b - a
-    seg_len2 = np.maximum((ab**2).sum(-1), 1e-12)
-    rel = points[:, None, :] - a[None, :, :]  # (N, K-1, 2)
-    u = np.clip((rel * ab).sum(-1) / seg_len2, 0.0, 1.0)
-    nearest = a + u[..., None] * ab
-    d2 = ((points[:, None, :] - nearest) ** 2).sum(-1)
-    k = d2.argmin(-1)
-    idx = np.arange(len(points))
-    cross = ab[k, 0] * rel[idx, k, 1] - ab[k, 1] * rel[idx, k, 0]
-    dist = np.sqrt(d2[idx, k])
-    # beyond the polyline's ends the nearest point is an end point: the sign still follows
-    # the side of the end segment, which is what "left of the path" means there
-    offset = np.where(cross >= 0, dist, -dist)
-    s_nodes = np.concatenate([[0.0], np.cumsum(np.sqrt(seg_len2))])
-    s = s_nodes[k] + u[idx, k] * np.sqrt(seg_len2[k])
-    return offset, s
-
-
 def distance_to_polyline(points: Array, line: ArrayLike) -> Array:
-    """Unsigned distance [m] of ``points`` (..., 2) to a polyline (K, 2)."""
+    """Unsigned distance [m] of ``points`` (..., 2) to a polyline (K, 2), its ends clamped."""
     shape = points.shape[:-1]
-    off, _ = polyline_offset(points.reshape(-1, 2), line)
+    _, off = Polyline(np.asarray(line, dtype=float)).project_many(points, ends="clamp")
     return np.abs(off).reshape(shape)

@@ -29,9 +29,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from drivermodel.metrics.footprint import distance_to_polyline, points_in_polygon, polyline_offset
+from drivermodel.metrics.footprint import distance_to_polyline, points_in_polygon
 from drivermodel.metrics.params import MetricParams
 from drivermodel.metrics.tracks import Track
+from drivermodel.polyline import Polyline
 
 
 def _peak(values: np.ndarray) -> float:
@@ -60,7 +61,7 @@ def manoeuvre_metrics(
 
     if turning.any() and geometry.get("reference_path"):
         xy = ts[["x", "y"]].to_numpy(float)[turning]
-        off, _ = polyline_offset(xy, geometry["reference_path"])
+        _, off = Polyline(np.asarray(geometry["reference_path"])).project_many(xy, ends="clamp")
         out["swing_width"] = float(np.abs(off).max())
         out["swing_out"] = float(max(0.0, -off.min()))
         out["swing_in"] = float(max(0.0, off.max()))

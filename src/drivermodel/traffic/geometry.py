@@ -1,6 +1,7 @@
-"""Planar geometry on polylines and convex polygons (numpy only).
+"""Planar geometry for conflict areas: lane footprints and convex polygons (numpy only).
 
-Polylines are ``(N, 2)`` arrays of vertices [m]; ``s`` is arclength from the first vertex [m].
+Projection onto a path and queries along it are ``drivermodel.polyline.Polyline``'s. Polylines
+here are ``(N, 2)`` arrays of vertices [m]; ``s`` is arclength from the first vertex [m].
 Headings are mathematical angles [rad]: 0 = +x (east), counter-clockwise positive. Polygons
 are ``(M, 2)`` vertex arrays in counter-clockwise order without a repeated closing vertex.
 
@@ -28,90 +29,6 @@ def dedupe(xy: np.ndarray, tol: float = 1e-6) -> np.ndarray:
     """Polyline without consecutive vertices closer than ``tol`` [m]."""
     keep = np.concatenate(([True], np.hypot(*np.diff(xy, axis=0).T) > tol))
     return xy[keep]
-
-
-def point_at(xy: np.ndarray, s_nodes: np.ndarray, s: float) -> np.ndarray:
-    """Point [m] at arclength ``s`` [m] (clamped to the polyline's ends)."""
-    s = min(max(s, 0.0), float(s_nodes[-1]))
-    return np.array([np.interp(s, s_nodes, xy[:, 0]), np.interp(s, s_nodes, xy[:, 1])])
-
-
-def segment_index(s_nodes: np.ndarray, s: float) -> int:
-    """Index ``i`` of the segment ``[i, i+1]`` that holds arclength ``s`` (clamped)."""
-    i = int(np.searchsorted(s_nodes, s, side="right")) - 1
-    return min(max(i, 0), len(s_nodes) - 2)
-
-
-def heading_at(xy: np.ndarray, s_nodes: np.ndarray, s: float) -> float:
-    """Heading [rad] of the segment that holds arclength ``s`` [m]."""
-    i = segment_index(s_nodes, s)
-    d = xy[i + 1] - xy[i]
-    return math.atan2(d[1], d[0])
-
-
-def project(xy: np.ndarray, s_nodes: np.ndarray, x: float, y: float) -> tuple[float, float]:
-    """Closest point of the polyline to ``(x, y)``: arclength [m] and signed lateral offset [m].
-
-    The offset is positive to the left of the direction of travel. Points beyond the ends
-    project onto the end segments' extensions, so ``s`` may be < 0 or > length there.
-    """
-    a = xy[:-1]
-    d = xy[1:] - a
-    seg_len2 = np.einsum("ij,ij->i", d, d)
-    px = x - a[:, 0]
-    py = y - a[:, 1]
-    t = (px * d[:, 0] + py * d[:, 1]) / np.maximum(seg_len2, _EPS)
-    n = len(t)
-    lo = np.zeros(n)
-    hi = np.ones(n)
-    lo[0] = -np.inf  # extend the first and last segment so that s keeps growing off the ends
-    hi[-1] = np.inf
-    t = np.clip(t, lo, hi)
-    qx = px - t * d[:, 0]
-    qy = py - t * d[:, 1]
-    dist2 = qx * qx + qy * qy
-    i = int(np.argmin(dist2))
-    seg_len = math.sqrt(seg_len2[i])
-    s = float(s_nodes[i]) + float(t[i]) * seg_len
-    cross = d[i, 0] * py[i] - d[i, 1] * px[i]  # z of d x (p - a): > 0 when p is left of d
-    lateral = math.copysign(math.sqrt(dist2[i]), cross) if dist2[i] > 0 else 0.0
-    return s, lateral
-
-
-class FastProjector:
-    """``project`` for one fixed polyline in plain Python (no per-call numpy overhead).
-
-    Same result as ``project``; a per-step call costs a few microseconds for the ~10-vertex
-    paths of a junction, against ~40 us for the vectorised version.
-    """
-
-    def __init__(self, xy: np.ndarray, s_nodes: np.ndarray) -> None:
-        self._segs = []
-        for i in range(len(xy) - 1):
-            ax, ay = float(xy[i, 0]), float(xy[i, 1])
-            dx, dy = float(xy[i + 1, 0]) - ax, float(xy[i + 1, 1]) - ay
-            l2 = max(dx * dx + dy * dy, _EPS)
-            self._segs.append((ax, ay, dx, dy, l2, math.sqrt(l2), float(s_nodes[i])))
-        self._last = len(self._segs) - 1
-
-    def __call__(self, x: float, y: float) -> tuple[float, float]:
-        best = math.inf
-        best_s = 0.0
-        best_cross = 0.0
-        last = self._last
-        for i, (ax, ay, dx, dy, l2, length, s0) in enumerate(self._segs):
-            px, py = x - ax, y - ay
-            t = (px * dx + py * dy) / l2
-            if t < 0.0 and i > 0:
-                t = 0.0
-            elif t > 1.0 and i < last:
-                t = 1.0
-            qx, qy = px - t * dx, py - t * dy
-            d2 = qx * qx + qy * qy
-            if d2 < best:
-                best, best_s, best_cross = d2, s0 + t * length, dx * py - dy * px
-        lateral = math.copysign(math.sqrt(best), best_cross) if best > 0 else 0.0
-        return best_s, lateral
 
 
 def resample(xy: np.ndarray, step: float) -> np.ndarray:

@@ -13,13 +13,13 @@ areas; movements from the ego's own approach lane are followers, not foes, and a
 
 from __future__ import annotations
 
-import bisect
 import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from drivermodel.polyline import Polyline
 from drivermodel.traffic import geometry as geo
 from drivermodel.traffic.config import TURNS, read_net
 
@@ -31,57 +31,29 @@ APPROACH_LENGTH = 30.0  # [m] of the approach lane kept on the ego's path before
 MIN_LATERAL_OVERLAP = 1.0  # [m]
 
 
-@dataclass(frozen=True, eq=False)
-class TurnPath:
-    """Reference path of the ego's movement, from ~30 m before the stop line to the end of the
-    exit lane, through the junction's internal-lane shapes."""
+class TurnPath(Polyline):
+    """Reference path of a movement through the junction, through the junction's internal-lane
+    shapes: the ego's from ~30 m before the stop line (``turn_path``'s ``approach_length``),
+    a foe movement's from the start of its approach lane, to the end of the exit lane. A
+    :class:`~drivermodel.polyline.Polyline` with the lanes it runs on."""
 
-    xy: np.ndarray  # (N, 2) [m] centreline vertices
-    s: np.ndarray  # (N,) [m] arclength at each vertex
-    stop_line_s: float  # [m] arclength of the stop line (end of the approach lane)
-    junction_exit_s: float  # [m] arclength where the exit lane begins
-    exit_edge: str  # id of the exit edge
-    lanes: tuple[str, ...]  # lane ids along the path (approach, internal..., exit)
-    lane_offsets: tuple[float, ...]  # [m] path arclength where each lane's position 0 lies
-    lane_ratios: tuple[float, ...]  # [-] path metres per SUMO lane-position metre, per lane
-
-    def __post_init__(self) -> None:
-        # plain-Python copies for the per-step look-ups (numpy calls cost ~us each)
-        object.__setattr__(self, "_projector", geo.FastProjector(self.xy, self.s))
-        object.__setattr__(self, "_s_list", [float(v) for v in self.s])
-        object.__setattr__(self, "_xy_list", [(float(x), float(y)) for x, y in self.xy])
-
-    @property
-    def length(self) -> float:
-        """Path length [m]."""
-        return float(self.s[-1])
-
-    def _segment(self, s: float) -> int:
-        i = bisect.bisect_right(self._s_list, s) - 1
-        return min(max(i, 0), len(self._s_list) - 2)
-
-    def point_at(self, s: float) -> np.ndarray:
-        """Point (x, y) [m] at arclength ``s`` [m] (clamped to the ends)."""
-        return np.array(self.xy_at(s))
-
-    def xy_at(self, s: float) -> tuple[float, float]:
-        """``point_at`` as a tuple of floats (no array: for per-step use)."""
-        s = min(max(s, 0.0), self._s_list[-1])
-        i = self._segment(s)
-        (ax, ay), (bx, by) = self._xy_list[i], self._xy_list[i + 1]
-        s0, s1 = self._s_list[i], self._s_list[i + 1]
-        f = (s - s0) / (s1 - s0)
-        return ax + f * (bx - ax), ay + f * (by - ay)
-
-    def heading_at(self, s: float) -> float:
-        """Heading [rad, 0 = east, CCW+] of the segment holding arclength ``s`` [m]."""
-        i = self._segment(s)
-        (ax, ay), (bx, by) = self._xy_list[i], self._xy_list[i + 1]
-        return math.atan2(by - ay, bx - ax)
-
-    def project(self, x: float, y: float) -> tuple[float, float]:
-        """Arclength [m] and signed lateral offset [m, left positive] of the closest point."""
-        return self._projector(x, y)
+    def __init__(
+        self,
+        xy: np.ndarray,
+        stop_line_s: float,
+        junction_exit_s: float,
+        exit_edge: str,
+        lanes: tuple[str, ...],
+        lane_offsets: tuple[float, ...],
+        lane_ratios: tuple[float, ...],
+    ) -> None:
+        super().__init__(xy)
+        self.stop_line_s = stop_line_s  # [m] arclength of the stop line (end of the approach)
+        self.junction_exit_s = junction_exit_s  # [m] arclength where the exit lane begins
+        self.exit_edge = exit_edge  # id of the exit edge
+        self.lanes = lanes  # lane ids along the path (approach, internal..., exit)
+        self.lane_offsets = lane_offsets  # [m] path arclength where each lane's position 0 lies
+        self.lane_ratios = lane_ratios  # [-] path metres per SUMO lane-position metre, per lane
 
 
 @dataclass(frozen=True)
@@ -212,12 +184,11 @@ def turn_path(
     junction_exit = float(offsets[-1])
     start = 0.0 if approach_length is None else max(0.0, stop_line - approach_length)
     keep = s > start
-    xy0 = geo.point_at(xy, s, start)
+    xy0 = Polyline(xy).point_at(start, ends="clamp")
     xy = np.vstack([xy0, xy[keep]])
     shift = start
     return TurnPath(
         xy=xy,
-        s=geo.arclength(xy),
         stop_line_s=stop_line - shift,
         junction_exit_s=junction_exit - shift,
         exit_edge=exit_,
@@ -231,9 +202,9 @@ def _internal_xy(lanes: list) -> np.ndarray:
     return _chain_geometry(lanes[1:-1])[0]
 
 
-def _span(path_xy: np.ndarray, path_s: np.ndarray, pieces: list[np.ndarray]) -> tuple[float, float]:
+def _span(path: Polyline, pieces: list[np.ndarray]) -> tuple[float, float]:
     """Arclength range [m] along a path covered by the projections of the pieces' vertices."""
-    ss = [geo.project(path_xy, path_s, float(p[0]), float(p[1]))[0] for pc in pieces for p in pc]
+    ss = [path.project(float(p[0]), float(p[1]))[0] for pc in pieces for p in pc]
     return min(ss), max(ss)
 
 
@@ -267,9 +238,8 @@ def conflict_zones(net_file: str | Path, ego: TurnPath, node_id: str = "C") -> l
             continue
         if sliver(ego_int, foe_int, ego_half + foe_half):
             continue
-        foe_xy = _chain_geometry(lanes)[0]
-        foe_s = geo.arclength(foe_xy)
-        spans = sorted(((_span(ego.xy, ego.s, [p]), p) for p in pieces), key=lambda sp: sp[0])
+        foe_path = Polyline(_chain_geometry(lanes)[0])
+        spans = sorted(((_span(ego, [p]), p) for p in pieces), key=lambda sp: sp[0])
         clusters: list[list] = []
         for (lo, hi), piece in spans:
             if clusters and lo <= clusters[-1][1] + 1e-6:
@@ -281,7 +251,7 @@ def conflict_zones(net_file: str | Path, ego: TurnPath, node_id: str = "C") -> l
             # internal-lane footprints run from the stop lines to the exit lanes; the corners
             # of a segment rectangle whose end is not square to the lane's end (a curve's first
             # or last segment) can project a little before or past them (~2 cm here)
-            f_lo, f_hi = _span(foe_xy, foe_s, cl)
+            f_lo, f_hi = _span(foe_path, cl)
             f_lo = max(f_lo, mv.stop_line_s)
             f_hi = min(f_hi, mv.lane_offsets[-1])
             lo = max(lo, ego.stop_line_s)

@@ -439,8 +439,8 @@ class TrafficSession:
             if state is not None:
                 movement, s, length, speed, accel = state
                 path = self.site.paths[movement]
-                fx, fy = path.xy_at(s)
-                rx, ry = path.xy_at(s - length)
+                fx, fy = path.point_at(s, ends="clamp")
+                rx, ry = path.point_at(s - length, ends="clamp")
                 heading = math.atan2(fy - ry, fx - rx)  # front-to-back chord, as SUMO's angle
                 x = fx - 0.5 * length * math.cos(heading)
                 y = fy - 0.5 * length * math.sin(heading)

@@ -5,8 +5,8 @@
 - ``models``: kinematic and linear dynamic bicycle as pure functions (Rajamani 2012);
 - :class:`Vehicle` (``vehicle``): the stateful 1 ms stepper (kinematic/dynamic blend,
   pedal limits, self-aligning torque, SUMO front-bumper pose, :func:`navigational_angle`);
-- :class:`Path` (``path``) and ``control``: pure pursuit (Coulter 1992), two-point steering
-  (Salvucci & Gray 2004), speed control and curve speed profiles.
+- ``control``: pure pursuit (Coulter 1992), two-point steering (Salvucci & Gray 2004), speed
+  control and curve speed profiles, on a :class:`~drivermodel.polyline.Polyline` path.
 
 This package imports nothing from traffic, cognition or body.
 """
@@ -20,12 +20,10 @@ from drivermodel.vehicle.control import (
     pure_pursuit,
 )
 from drivermodel.vehicle.params import VehicleParams
-from drivermodel.vehicle.path import Path
 from drivermodel.vehicle.state import VehicleState
 from drivermodel.vehicle.vehicle import Vehicle, heading_from_navigational, navigational_angle
 
 __all__ = [
-    "Path",
     "SpeedControlGains",
     "SpeedController",
     "SpeedProfile",

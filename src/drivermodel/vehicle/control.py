@@ -1,6 +1,6 @@
 """Path-following and speed controllers for a driver without a body.
 
-The path is an (N, 2) polyline [m] (or a :class:`~drivermodel.vehicle.path.Path`); the
+The path is an (N, 2) polyline [m] (or a :class:`~drivermodel.polyline.Polyline`); the
 steering controllers return a road-wheel angle [rad] (multiply by ``steering_ratio`` for the
 steering-wheel angle), the speed controller a pedal value in [-1, 1] for
 :meth:`drivermodel.vehicle.vehicle.Vehicle.step`.
@@ -15,8 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drivermodel.polyline import Polyline, as_polyline
 from drivermodel.vehicle.params import VehicleParams
-from drivermodel.vehicle.path import Path, as_path
 
 
 def _wrap(a: float) -> float:
@@ -25,7 +25,7 @@ def _wrap(a: float) -> float:
 
 
 def pure_pursuit(
-    state: Sequence[float], path_xy: Path | np.ndarray, lookahead: float, params: VehicleParams
+    state: Sequence[float], path_xy: Polyline | np.ndarray, lookahead: float, params: VehicleParams
 ) -> float:
     """Road-wheel angle [rad] that steers the rear axle onto the path (Coulter 1992).
 
@@ -35,7 +35,7 @@ def pure_pursuit(
     kappa = 2 sin(alpha) / l_d, alpha the goal's bearing from the heading, and the bicycle's
     wheel angle for that arc is delta = atan(L kappa). Clipped at the steering lock.
     """
-    path = as_path(path_xy)
+    path = as_polyline(path_xy)
     x, y, psi = state[0], state[1], state[2]
     c, s = math.cos(psi), math.sin(psi)
     xr, yr = x - params.lr * c, y - params.lr * s  # rear axle, Coulter's reference point
@@ -106,7 +106,7 @@ class TwoPointSteering:
         self.steering_wheel_angle = steering_wheel_angle
         self._prev = None
 
-    def visual_angles(self, state: Sequence[float], path: Path) -> tuple[float, float]:
+    def visual_angles(self, state: Sequence[float], path: Polyline) -> tuple[float, float]:
         """[rad] (theta_near, theta_far): bearings of the near and far points from the
         heading, left positive."""
         g = self.gains
@@ -119,10 +119,10 @@ class TwoPointSteering:
             _wrap(math.atan2(fy - y, fx - x) - psi),
         )
 
-    def steer(self, state: Sequence[float], path_xy: Path | np.ndarray, dt: float) -> float:
+    def steer(self, state: Sequence[float], path_xy: Polyline | np.ndarray, dt: float) -> float:
         """One controller update over ``dt`` [s]; returns the road-wheel angle [rad]."""
         g = self.gains
-        th_n, th_f = self.visual_angles(state, as_path(path_xy))
+        th_n, th_f = self.visual_angles(state, as_polyline(path_xy))
         prev = self._prev if self._prev is not None else (th_n, th_f)
         clamp = max(-g.theta_near_max, min(g.theta_near_max, th_n))
         phi = (
@@ -189,7 +189,7 @@ class SpeedProfile:
 
     def __init__(
         self,
-        path: Path | np.ndarray,
+        path: Polyline | np.ndarray,
         v_max: float,
         lateral_accel: float = 3.0,
         accel: float = 2.6,
@@ -201,7 +201,7 @@ class SpeedProfile:
                             ("accel", accel), ("decel", decel)):  # fmt: skip
             if not value > 0.0:
                 raise ValueError(f"SpeedProfile {name} = {value!r}: expected > 0")
-        p = as_path(path)
+        p = as_polyline(path)
         s = p.s
         k = np.abs(p.curvature())
         v = np.minimum(v_max, np.sqrt(lateral_accel / np.maximum(k, 1e-9)))
