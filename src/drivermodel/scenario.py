@@ -20,13 +20,11 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from drivermodel.errors import InputError, from_validation_error
+from drivermodel.rates import substeps, whole_ratio
 
 #: the shipped network variants, each a folder under ``sumo_net/``
 NETWORK_VARIANTS = ("allway_stop", "twoway_stop", "priority")
 NET_FILE_NAME = "intersection.net.xml"
-
-#: relative tolerance when checking that one rate is an integer multiple of another
-_RATE_RTOL = 1e-9
 
 
 class _Model(BaseModel):
@@ -111,10 +109,11 @@ class Rates(_Model):
     body_step: float = Field(0.001, gt=0)  # [s] muscles + multibody + vehicle step
 
     def substeps(self) -> tuple[int, int]:
-        """(control steps per traffic step, body steps per control step)."""
+        """(control steps per traffic step, body steps per control step); ValueError if a
+        step does not divide the one above it a whole number of times."""
         return (
-            round(self.traffic_step / self.control_step),
-            round(self.control_step / self.body_step),
+            substeps(self.traffic_step, self.control_step, "traffic_step", "control_step"),
+            substeps(self.control_step, self.body_step, "control_step", "body_step"),
         )
 
 
@@ -258,8 +257,7 @@ def _check_semantics(s: Scenario, file: Path | None) -> None:
         (r.traffic_step, r.control_step, "traffic_step", "control_step"),
         (r.control_step, r.body_step, "control_step", "body_step"),
     ):
-        ratio = big / small
-        if ratio < 1 - _RATE_RTOL or abs(ratio - round(ratio)) > _RATE_RTOL * ratio:
+        if whole_ratio(big, small) is None:
             raise InputError(
                 file,
                 f"rates.{name_small}",

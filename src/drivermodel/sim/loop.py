@@ -11,10 +11,38 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Protocol
 
+from drivermodel.rates import substeps
 from drivermodel.sim.recorder import LongRecorder, Recorder
+
+if TYPE_CHECKING:  # the loop needs only their interfaces, not their imports at run time
+    from drivermodel.drivers.base import Driver
+    from drivermodel.polyline import Polyline
+    from drivermodel.traffic.perception import CollisionRecord, FoeState, PerceptionSnapshot
+    from drivermodel.vehicle.vehicle import Vehicle
+
+
+class Traffic(Protocol):
+    """What the loop uses of the traffic (``traffic.TrafficSession`` is the one there is)."""
+
+    ego_path: Polyline  # the ego's reference path (traces' ``path_s``, ``lateral_offset``)
+    time: float  # [s] the simulation's clock
+
+    def perceive(self) -> PerceptionSnapshot: ...
+
+    def foes(self) -> Sequence[FoeState]: ...
+
+    def move_ego(self, x_front: float, y_front: float, heading: float, speed: float) -> None: ...
+
+    def step(self) -> None: ...
+
+    def hand_back(self) -> bool: ...
+
+    def collisions(self) -> Sequence[CollisionRecord]: ...
+
 
 #: ego trace columns every driver produces (see the run-folder contract in README.md)
 BASE_COLUMNS = (
@@ -56,12 +84,11 @@ class LoopSettings:
     record_every_control_step: bool = False
 
     def substeps(self) -> tuple[int, int]:
-        n_control = self.traffic_step / self.control_step
-        n_body = self.control_step / self.body_step
-        for n, what in ((n_control, "traffic/control"), (n_body, "control/body")):
-            if n < 1 or abs(n - round(n)) > 1e-9 * n:
-                raise ValueError(f"{what} step ratio {n} is not a whole number")
-        return round(n_control), round(n_body)
+        """(control steps per traffic step, body steps per control step)."""
+        return (
+            substeps(self.traffic_step, self.control_step, "traffic_step", "control_step"),
+            substeps(self.control_step, self.body_step, "control_step", "body_step"),
+        )
 
 
 @dataclass
@@ -69,17 +96,17 @@ class LoopOutcome:
     end_reason: str  # "exited" | "collision" | "duration"
     sim_time: float  # [s] simulated
     t_start: float  # [s] SUMO time when the loop started
-    collisions: list[Any]
-    ego_collision: Any | None
+    collisions: list[CollisionRecord]
+    ego_collision: CollisionRecord | None
     timers: dict[str, float] = field(default_factory=dict)  # [s] wall time per stage
     n_traffic_steps: int = 0
 
 
 def simulate(
     settings: LoopSettings,
-    traffic: Any,
-    vehicle: Any,
-    driver: Any,
+    traffic: Traffic,
+    vehicle: Vehicle,
+    driver: Driver,
     recorder: Recorder,
     foes: LongRecorder | None,
 ) -> LoopOutcome:
@@ -98,7 +125,7 @@ def simulate(
     handed_back = False
     body_step, vehicle_step = driver.body_step, vehicle.step  # bound once: the inner loop
 
-    def record(t: float, snap: Any) -> None:
+    def record(t: float, snap: PerceptionSnapshot) -> None:  # not after the hand-back
         st = vehicle.state
         s, offset = path.project(st.x, st.y)
         xf, yf = vehicle.front_bumper()
