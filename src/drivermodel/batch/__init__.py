@@ -7,7 +7,8 @@ summary table (:mod:`.execute`); :mod:`.store` knows the folder layout.
 
 from drivermodel.batch.execute import BatchResult, default_workers, execute_run, run_batch
 from drivermodel.batch.spec import Batch, RunSpec, load_batch
-from drivermodel.batch.store import FINISHED, run_status, summary_table, write_failed_run
+from drivermodel.batch.store import FINISHED, run_status, summary_table
+from drivermodel.sim.run_folder import write_failed_run
 
 __all__ = [
     "FINISHED",

@@ -34,10 +34,10 @@ from drivermodel.batch.store import (
     clean_stale,
     ensure_metrics,
     run_status,
-    write_failed_run,
     write_summary,
 )
 from drivermodel.scenario import Scenario
+from drivermodel.sim.run_folder import write_failed_run
 
 RunFn = Callable[[Scenario, Path], Any]  # (scenario, runs_dir) -> RunResult-like
 

@@ -23,9 +23,6 @@ from typing import Any
 
 import pandas as pd
 
-from drivermodel.scenario import Scenario
-from drivermodel.sim.run import publish_run_folder
-
 #: statuses of finished runs (a collision is a result, not an error)
 FINISHED = ("ok", "collision")
 
@@ -51,33 +48,6 @@ def clean_stale(runs_dir: Path) -> list[str]:
             shutil.rmtree(p, ignore_errors=True)
             removed.append(p.name)
     return removed
-
-
-def write_failed_run(
-    runs_dir: Path, scenario: Scenario, message: str, detail: str = ""
-) -> dict[str, Any]:
-    """Record a run that could not even produce its own folder (it raised, its worker died).
-
-    The folder holds the resolved scenario, ``summary.json`` with status "failed" and the
-    one-line message, and ``error.txt`` with the detail (e.g. a traceback). Written atomically.
-    """
-    run_id = scenario.run_id()
-    summary = {
-        "run_id": run_id,
-        "scenario": scenario.name,
-        "seed": scenario.run.seed,
-        "driver": scenario.driver.name,
-        "status": "failed",
-        "message": message.splitlines()[0][:500] if message else "failed",
-    }
-    runs_dir.mkdir(parents=True, exist_ok=True)
-    work = runs_dir / f".{run_id}.tmp-{uuid.uuid4().hex[:8]}"
-    work.mkdir()
-    (work / "scenario.toml").write_text(scenario.to_toml())
-    (work / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True))
-    (work / "error.txt").write_text(detail or message)
-    publish_run_folder(work, runs_dir / run_id)
-    return summary
 
 
 #: a key that ``drivermodel.metrics.compute_run_metrics`` always returns

@@ -1,22 +1,14 @@
-"""One run of a scenario: build the parts, run the loop, write the run folder.
+"""One run of a scenario: build the parts (``sim.build``), run the loop (``sim.loop``), compute
+the metrics and write the run folder (``sim.run_folder``, the one writer).
 
-The run folder (``<out>/<run_id>/``) holds ``scenario.toml`` (resolved), ``timeseries.parquet``,
-``foes.parquet``, ``geometry.json``, ``summary.json`` and SUMO's own outputs in ``sumo/``. It is
-written into a temporary folder beside it and renamed into place at the end, so a run's folder
-is either complete or absent. A failure inside the run is recorded in its summary (status
-"failed", with the error and ``error.txt``); it is never raised.
+A failure inside the run is recorded in its summary (status "failed", with the error and
+``error.txt``); it is never raised.
 """
 
 from __future__ import annotations
 
-import dataclasses
-import json
-import math
-import os
-import shutil
 import time
 import traceback
-import uuid
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -24,8 +16,24 @@ from typing import Any
 import numpy as np
 
 from drivermodel.scenario import Scenario
-from drivermodel.sim.loop import BASE_COLUMNS, FOE_COLUMNS, LoopSettings, simulate
+from drivermodel.sim.build import build_run, traffic_config, vehicle_params
+from drivermodel.sim.loop import BASE_COLUMNS, FOE_COLUMNS, LoopOutcome, simulate
 from drivermodel.sim.recorder import LongRecorder, Recorder
+from drivermodel.sim.run_folder import (
+    RunFolder,
+    base_summary,
+    failure_summary,
+    publish_run_folder,
+)
+
+__all__ = [
+    "RunResult",
+    "publish_run_folder",
+    "run_scenario",
+    "traffic_config",
+    "vehicle_params",
+    "warm_up",
+]
 
 
 @dataclass(frozen=True)
@@ -36,163 +44,48 @@ class RunResult:
     summary: dict[str, Any]
 
 
-def traffic_config(scenario: Scenario, output_dir: Path | None) -> Any:
-    """The traffic adapter's configuration for a scenario."""
-    from drivermodel.traffic.config import (
-        EgoSpec,
-        FlowSpec,
-        TrafficConfig,
-        TrialVehicleSpec,
-        VehicleSpec,
-        VTypeSpec,
-    )
-
-    d = scenario.demand
-    vtypes = tuple(VTypeSpec(id=name, **vt.model_dump()) for name, vt in d.vtypes.items())
-    flows = tuple(
-        FlowSpec(
-            approach=f.approach,
-            movement=f.movement,
-            veh_per_hour=f.veh_per_hour * d.scale,
-            vtype=f.vtype,
-            begin=f.begin,
-            end=f.end,
-        )
-        for f in d.flows
-        if f.veh_per_hour * d.scale > 0
-    )
-    ego = EgoSpec(
-        approach=scenario.ego.approach,
-        turn=scenario.ego.turn,
-        vtype=VTypeSpec(id="ego", **scenario.ego.vtype.model_dump()),
-        insert_time=scenario.ego.insert_time,
-        approach_distance=scenario.ego.approach_distance,
-    )
-    tr = d.trial
-    trial = (
-        TrialVehicleSpec(tr.approach, tr.movement, tr.time, tr.tta, tr.distance, tr.vtype)
-        if tr is not None
-        else None
-    )
-    return TrafficConfig(
-        net_file=scenario.net_file,
-        trial=trial,
-        vehicles=tuple(VehicleSpec(**v.model_dump()) for v in d.vehicles),
-        flows=flows,
-        vtypes=vtypes,
-        ego=ego,
-        step_length=scenario.rates.traffic_step,
-        seed=scenario.run.seed,
-        violator_probability=d.violator_probability,
-        allway_stop_wait=d.allway_stop_wait,
-        output_dir=output_dir,
-        fcd=scenario.output.fcd,
-        ssm=scenario.output.ssm,
-        end_time=scenario.ego.insert_time + scenario.run.duration + 10.0,
-    )
-
-
-def vehicle_params(scenario: Scenario) -> Any:
-    """The ego's vehicle parameters, with its footprint taken from the scenario's ego vType."""
-    from drivermodel.vehicle.params import VehicleParams
-
-    vp = VehicleParams()
-    return dataclasses.replace(vp, length=scenario.ego.vtype.length, width=scenario.ego.vtype.width)
-
-
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, float | np.floating):
-        v = float(v)
-        return None if math.isnan(v) else v  # inf stays (JSON "Infinity": never happened)
-    if isinstance(v, np.integer):
-        return int(v)
-    if isinstance(v, np.bool_):
-        return bool(v)
-    if isinstance(v, dict):
-        return {k: _jsonable(x) for k, x in v.items()}
-    if isinstance(v, list | tuple):
-        return [_jsonable(x) for x in v]
-    return v
-
-
-def _execute(scenario: Scenario, work: Path) -> dict[str, Any]:
-    """Run the scenario, writing traces into ``work``; returns the summary."""
-    from drivermodel.drivers import make_driver
-    from drivermodel.drivers.base import DriverContext
-    from drivermodel.metrics import compute_run_metrics, road_geometry
-    from drivermodel.traffic import TrafficSession
+def _geometry(traffic: Any, scenario: Scenario) -> dict[str, Any]:
+    """``geometry.json``: the ego's path, its conflict zones and the road (for metrics, views)."""
+    from drivermodel.metrics import road_geometry
     from drivermodel.traffic.netinfo import lane_shapes
-    from drivermodel.vehicle.vehicle import Vehicle
 
-    wall0 = time.perf_counter()
-    seeds = np.random.SeedSequence(scenario.run.seed).spawn(2)
-    traffic_rng, driver_rng = (np.random.default_rng(s) for s in seeds)
-    r = scenario.rates
-    settings = LoopSettings(
-        traffic_step=r.traffic_step,
-        control_step=r.control_step,
-        body_step=r.body_step,
-        duration=scenario.run.duration,
-        after_exit=scenario.run.after_exit,
-        record_every_control_step=scenario.output.record == "control",
-    )
-    vp = vehicle_params(scenario)
-    sumo_dir = work / "sumo"
-    sumo_dir.mkdir(parents=True, exist_ok=True)
-    with TrafficSession(traffic_config(scenario, sumo_dir), traffic_rng) as traffic:
-        path = traffic.ego_path
-        ctx = DriverContext(
-            path_xy=path.xy,
-            path_s=path.s,
-            stop_line_s=path.stop_line_s,
-            junction_exit_s=path.junction_exit_s,
-            vehicle=vp,
-            traffic_step=r.traffic_step,
-            control_step=r.control_step,
-            body_step=r.body_step,
-            rng=driver_rng,
-            network=scenario.network.variant
-            if scenario.network.net_file is None
-            else scenario.net_file.stem,
-        )
-        driver = make_driver(scenario.driver.name, scenario.driver.params, ctx)
-        xf, yf, heading = traffic.ego_initial_pose()
-        vehicle = Vehicle.from_front_bumper(vp, xf, yf, heading, traffic.ego_initial_speed)
-        recorder = Recorder(BASE_COLUMNS + tuple(driver.trace_columns))
-        foes = LongRecorder(FOE_COLUMNS)
-        loop0 = time.perf_counter()
-        outcome = simulate(settings, traffic, vehicle, driver, recorder, foes)
-        loop_wall = time.perf_counter() - loop0
-        geometry = {
-            "reference_path": path.xy.tolist(),
-            "path_s": path.s.tolist(),
-            "stop_line_s": path.stop_line_s,
-            "junction_exit_s": path.junction_exit_s,
-            "exit_edge": path.exit_edge,
-            "conflict_zones": [
-                {
-                    "id": z.id,
-                    "polygon": np.asarray(z.polygon).tolist(),
-                    "ego_s_entry": z.ego_s_entry,
-                    "ego_s_exit": z.ego_s_exit,
-                }
-                for z in traffic.conflict_zones
-            ],
-            "lanes": {k: v.tolist() for k, v in lane_shapes(scenario.net_file).items()},
-        }
-        ego_edge = traffic.ego_edge()
+    path = traffic.ego_path
+    geometry = {
+        "reference_path": path.xy.tolist(),
+        "path_s": path.s.tolist(),
+        "stop_line_s": path.stop_line_s,
+        "junction_exit_s": path.junction_exit_s,
+        "exit_edge": path.exit_edge,
+        "conflict_zones": [
+            {
+                "id": z.id,
+                "polygon": np.asarray(z.polygon).tolist(),
+                "ego_s_entry": z.ego_s_entry,
+                "ego_s_exit": z.ego_s_exit,
+            }
+            for z in traffic.conflict_zones
+        ],
+        "lanes": {k: v.tolist() for k, v in lane_shapes(scenario.net_file).items()},
+    }
     geometry.update(road_geometry(scenario.net_file, scenario.ego.approach, path.exit_edge))
-    ts = recorder.frame()
-    foes_df = foes.frame()
-    ts.to_parquet(work / "timeseries.parquet", index=False)
-    foes_df.to_parquet(work / "foes.parquet", index=False)
-    (work / "geometry.json").write_text(json.dumps(geometry))
-    metrics = compute_run_metrics(ts, foes_df, geometry, vp.length, vp.width)
+    return geometry
 
+
+def _summary(
+    scenario: Scenario,
+    network: str,
+    outcome: LoopOutcome,
+    driver: Any,
+    ts: Any,
+    ego_edge: str | None,
+    exit_edge: str,
+    vp: Any,
+) -> dict[str, Any]:
+    """The run's own summary fields (the driver's and the metrics are added by the caller)."""
     t_arrive, t_go = driver.t_arrive, driver.t_go
     gap = driver.accepted_gap
     col = outcome.ego_collision
-    summary: dict[str, Any] = {
+    return {
         "status": "collision" if col is not None else "ok",
         "message": (
             f"collision with {col.victim if col.collider == 'ego' else col.collider} at "
@@ -202,7 +95,7 @@ def _execute(scenario: Scenario, work: Path) -> dict[str, Any]:
         ),
         "end_reason": outcome.end_reason,
         "driver": scenario.driver.name,
-        "network": ctx.network,
+        "network": network,
         "sim_time_s": outcome.sim_time,
         "n_traffic_steps": outcome.n_traffic_steps,
         "went": t_go is not None,
@@ -220,16 +113,41 @@ def _execute(scenario: Scenario, work: Path) -> dict[str, Any]:
         "collision_sumo": col is not None,
         "n_collisions_all": len(outcome.collisions),
         "ego_final_edge": ego_edge,
-        "ego_on_exit_edge": ego_edge == path.exit_edge,
+        "ego_on_exit_edge": ego_edge == exit_edge,
         "max_abs_lateral_offset": float(np.nanmax(np.abs(ts["lateral_offset"])))
         if len(ts)
         else None,
         "ego_length": vp.length,
         "ego_width": vp.width,
         "timers_s": outcome.timers,
-        "loop_wall_time_s": loop_wall,  # [s] the time loop alone (no start-up, no metrics)
-        "wall_time_s": time.perf_counter() - wall0,
     }
+
+
+def _execute(scenario: Scenario, folder: RunFolder) -> dict[str, Any]:
+    """Run the scenario, writing its traces into ``folder``; returns the summary."""
+    from drivermodel.metrics import compute_run_metrics
+
+    wall0 = time.perf_counter()
+    parts = build_run(scenario, folder.sumo_dir)
+    with parts.traffic as traffic:
+        driver = parts.make_driver()
+        vehicle = parts.make_vehicle()
+        recorder = Recorder(BASE_COLUMNS + tuple(driver.trace_columns))
+        foes = LongRecorder(FOE_COLUMNS)
+        loop0 = time.perf_counter()
+        outcome = simulate(parts.settings, traffic, vehicle, driver, recorder, foes)
+        loop_wall = time.perf_counter() - loop0
+        geometry = _geometry(traffic, scenario)
+        ego_edge = traffic.ego_edge()
+    ts = recorder.frame()
+    foes_df = foes.frame()
+    folder.write_traces(ts, foes_df, geometry)
+    vp = parts.vehicle
+    metrics = compute_run_metrics(ts, foes_df, geometry, vp.length, vp.width)
+    exit_edge = traffic.ego_path.exit_edge
+    summary = _summary(scenario, parts.network, outcome, driver, ts, ego_edge, exit_edge, vp)
+    summary["loop_wall_time_s"] = loop_wall  # [s] the time loop alone (no start-up, metrics)
+    summary["wall_time_s"] = time.perf_counter() - wall0
     summary.update(driver.summary())
     # the safety and behaviour metrics (drivermodel.metrics), from the traces just written;
     # where both define a quantity (decision and wait time, accepted gap) they agree
@@ -239,49 +157,14 @@ def _execute(scenario: Scenario, work: Path) -> dict[str, Any]:
 
 def run_scenario(scenario: Scenario, out_dir: str | Path) -> RunResult:
     """Run one scenario into ``out_dir/<run_id>/``; never raises for a failure inside the run."""
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    run_id = scenario.run_id()
-    final = out_dir / run_id
-    work = out_dir / f".{run_id}.tmp-{os.getpid()}"
-    if work.exists():
-        shutil.rmtree(work)
-    work.mkdir()
-    (work / "scenario.toml").write_text(scenario.to_toml())
-    base = {
-        "run_id": run_id,
-        "scenario": scenario.name,
-        "seed": scenario.run.seed,
-        "driver": scenario.driver.name,
-    }
+    folder = RunFolder(Path(out_dir), scenario)
     try:
-        summary = {**base, **_execute(scenario, work)}
+        summary = {**base_summary(scenario), **_execute(scenario, folder)}
     except Exception as err:  # a failure inside a run is recorded, never raised
-        (work / "error.txt").write_text(traceback.format_exc())
-        summary = {
-            **base,
-            "status": "failed",
-            "message": f"{type(err).__name__}: {err}".splitlines()[0][:500],
-        }
-    summary = _jsonable(summary)
-    (work / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True))
-    publish_run_folder(work, final)
-    return RunResult(summary["status"], summary["message"], final, summary)
-
-
-def publish_run_folder(work: Path, final: Path) -> None:
-    """Move a completely written run folder ``work`` into place at ``final`` (same parent).
-
-    Renames are atomic within a file system, so a reader sees the old folder or the new one,
-    never a half-written one; an existing ``final`` is set aside first and then removed.
-    """
-    if final.exists():
-        trash = final.parent / f".{final.name}.old-{uuid.uuid4().hex[:8]}"
-        os.replace(final, trash)
-        os.replace(work, final)
-        shutil.rmtree(trash, ignore_errors=True)
-    else:
-        os.replace(work, final)
+        folder.write_error(traceback.format_exc())
+        summary = failure_summary(scenario, f"{type(err).__name__}: {err}")
+    summary = folder.publish(summary)
+    return RunResult(summary["status"], summary["message"], folder.final, summary)
 
 
 def warm_up() -> float:
