@@ -1,16 +1,17 @@
 """What every driver is to the time loop: a small contract with named hooks.
 
 The loop (``drivermodel.sim.loop``) calls, per traffic step, ``perceive`` with SUMO's snapshot;
-per control step, ``control``; per body step, ``body_step`` when the driver has a body (its
-steering is a dynamic system that must be integrated at the body step); and ``trace`` whenever a
-sample is recorded. A driver that has no body holds ``wheel_angle`` and ``pedal`` constant
-over a control step, and the loop integrates the vehicle over that step in one call.
+per control step, ``control`` and then ``integrate``, which advances the vehicle (and the
+driver's body, if it has one) over the control step's body steps; and ``trace`` whenever a
+sample is recorded. A driver without a body holds ``wheel_angle`` and ``pedal`` constant over
+the control step; one with a body integrates it with the vehicle at every body step (its
+steering is a dynamic system).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, ClassVar, Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -39,7 +40,6 @@ class Driver(Protocol):
     """The hooks the loop calls. ``phase`` is "approaching" (driving up to the stop line),
     "waiting" (arrived at it), "turning" (after the go) or "exited" (past the junction)."""
 
-    has_body: ClassVar[bool]
     trace_columns: tuple[str, ...]
     phase: str
     wheel_angle: float  # [rad] steering-wheel angle command (or the body's wheel angle)
@@ -56,8 +56,8 @@ class Driver(Protocol):
 
     def control(self, t: float, vehicle: Vehicle) -> None: ...
 
-    def body_step(self, dt: float, self_aligning_torque: float) -> float:
-        """Advance the body one step; return the steering-wheel angle [rad]."""
+    def integrate(self, vehicle: Vehicle, dt: float, n: int) -> None:
+        """Advance ``vehicle`` (and the body, if any) by ``n`` body steps of ``dt`` [s]."""
         ...
 
     def trace(self) -> dict[str, Any]: ...

@@ -13,7 +13,7 @@ It then follows the reference turn path by pure pursuit (Coulter 1992) or the tw
 from __future__ import annotations
 
 import math
-from typing import Any, ClassVar, Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -52,7 +52,6 @@ class BaselineParams(BaseModel):
 class BaselineDriver:
     """Critical-gap go decision + geometric path following. See the module docstring."""
 
-    has_body: ClassVar[bool] = False
     trace_columns = ("safe_gap", "target_speed")
 
     def __init__(self, params: BaselineParams, ctx: DriverContext) -> None:
@@ -152,8 +151,9 @@ class BaselineDriver:
             pedal = min(pedal, pedal_for_acceleration(a_lead, self.ctx.vehicle))
         self.pedal = pedal
 
-    def body_step(self, dt: float, self_aligning_torque: float) -> float:  # no body
-        return self.wheel_angle
+    def integrate(self, vehicle: Vehicle, dt: float, n: int) -> None:
+        """No body: the wheel angle and the pedal hold over the control step."""
+        vehicle.advance(self.wheel_angle, self.pedal, dt, n)
 
     def trace(self) -> dict[str, Any]:
         return {"safe_gap": self._safe, "target_speed": self._target_speed}

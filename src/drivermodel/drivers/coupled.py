@@ -71,7 +71,7 @@ the swing is the run metrics' ``swing_out`` (``drivermodel.metrics.manoeuvre``).
 from __future__ import annotations
 
 import math
-from typing import Any, ClassVar
+from typing import Any
 
 import numpy as np
 
@@ -95,8 +95,6 @@ PLAN_EVERY = 5  # control steps per update of the regrip goal and the speed cap
 
 class CoupledDriver:
     """Decision (DDM) + body (muscle arm) + the two coupling paths. See the module docstring."""
-
-    has_body: ClassVar[bool] = True
 
     def __init__(self, params: CoupledParams, ctx: DriverContext) -> None:
         self.p = params
@@ -324,9 +322,19 @@ class CoupledDriver:
         return (*(f"grip_{t}" for t in tags), *(f"rim_angle_{t}" for t in tags))
 
     def body_step(self, dt: float, self_aligning_torque: float) -> float:
+        """Advance the body one step against the tyres' self-aligning torque [N m]; return
+        the steering-wheel angle [rad]."""
         self._sat = self_aligning_torque
         w = self.wheel_angle = self.body.step(dt, self_aligning_torque)
         return w
+
+    def integrate(self, vehicle: Vehicle, dt: float, n: int) -> None:
+        """The body and the vehicle together at every body step: the wheel the arms turn
+        steers the car, whose self-aligning torque loads the wheel."""
+        body_step, vehicle_step = self.body_step, vehicle.step
+        sat, pedal = vehicle.self_aligning_torque, self.pedal
+        for _ in range(n):
+            sat = vehicle_step(body_step(dt, sat), pedal, dt)
 
     def trace(self) -> dict[str, Any]:
         b = self.body

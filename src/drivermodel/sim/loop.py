@@ -123,7 +123,7 @@ def simulate(
     ego_collision = None
     n_steps = 0
     handed_back = False
-    body_step, vehicle_step = driver.body_step, vehicle.step  # bound once: the inner loop
+    integrate = driver.integrate  # bound once: the inner loop
 
     def record(t: float, snap: PerceptionSnapshot) -> None:  # not after the hand-back
         st = vehicle.state
@@ -204,13 +204,7 @@ def simulate(
             a = clock()
             driver.control(tk, vehicle)
             b = clock()
-            if driver.has_body:
-                sat = vehicle.self_aligning_torque
-                pedal = driver.pedal
-                for _ in range(n_body):
-                    sat = vehicle_step(body_step(dt_b, sat), pedal, dt_b)
-            else:
-                vehicle.advance(driver.wheel_angle, driver.pedal, dt_b, n_body)
+            integrate(vehicle, dt_b, n_body)
             c = clock()
             timers["driver"] += b - a
             timers["body_vehicle"] += c - b
