@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from drivermodel.traffic.config import FlowSpec, TrafficConfig
+from drivermodel.traffic.config import Flow, TrafficConfig
 from drivermodel.traffic.reference import sumo_alone_wall_time
 from drivermodel.traffic.session import TrafficSession
 
@@ -33,7 +33,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _config(variant: str, vph: float) -> TrafficConfig:
-    flows = tuple(FlowSpec(a, m, vph) for a in ("N2C", "E2C", "W2C") for m in ("through", "left"))
+    flows = tuple(
+        Flow(approach=a, movement=m, veh_per_hour=vph)
+        for a in ("N2C", "E2C", "W2C")
+        for m in ("through", "left")
+    )
     return TrafficConfig(
         net_file=ROOT / "sumo_net" / variant / "intersection.net.xml", flows=flows, seed=1
     )

@@ -21,6 +21,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from drivermodel.errors import InputError, from_validation_error
 from drivermodel.rates import substeps, whole_ratio
+from drivermodel.traffic.config import Ego, Flow, Trial, Vehicle, VType
 
 #: the shipped network variants, each a folder under ``sumo_net/``
 NETWORK_VARIANTS = ("allway_stop", "twoway_stop", "priority")
@@ -37,52 +38,6 @@ class NetworkSpec(_Model):
     net_file: Path | None = None
 
 
-class VType(_Model):
-    accel: float = Field(2.6, gt=0)  # [m/s^2] maximum acceleration
-    decel: float = Field(4.5, gt=0)  # [m/s^2] comfortable deceleration
-    emergency_decel: float = Field(9.0, gt=0)  # [m/s^2] physical maximum deceleration
-    length: float = Field(4.6, gt=0)  # [m]
-    width: float = Field(1.8, gt=0)  # [m]
-    min_gap: float = Field(2.5, ge=0)  # [m] standstill gap to the leader
-    max_speed: float = Field(13.9, gt=0)  # [m/s]
-    sigma: float = Field(0.5, ge=0, le=1)  # [-] Krauss driver imperfection
-    tau: float = Field(1.0, gt=0)  # [s] desired time headway
-    speed_factor: float = Field(1.0, gt=0)  # [-] multiplier on the lane speed limit
-
-
-class Flow(_Model):
-    approach: str  # edge id the flow enters the junction from, e.g. "N2C"
-    movement: Literal["left", "through", "right"]
-    veh_per_hour: float = Field(ge=0)  # [veh/h] mean rate of Poisson arrivals
-    vtype: str = "car"
-    begin: float = Field(0.0, ge=0)  # [s]
-    end: float | None = Field(None, gt=0)  # [s]; None: the whole run
-
-
-class Trial(_Model):
-    """The gap-acceptance experiment's car (Zgonnikov et al. 2022): it appears at ``time``,
-    ``distance`` before the ego's conflict zone, and drives on at ``distance / tta``."""
-
-    approach: str = "E2C"  # edge id
-    movement: Literal["left", "through", "right"] = "through"
-    time: float = Field(0.0, ge=0)  # [s] when it appears
-    tta: float = Field(gt=0)  # [s] its time-to-arrival at the conflict zone then
-    distance: float = Field(gt=0)  # [m] its distance to the conflict zone then
-    vtype: str = "car"
-
-
-class Vehicle(_Model):
-    """One scripted road user, driven by SUMO like the flows' (``traffic.config.VehicleSpec``)."""
-
-    approach: str  # edge id
-    movement: Literal["left", "through", "right"] = "through"
-    depart: float = Field(0.0, ge=0, le=86400)  # [s] when it appears
-    distance: float = Field(50.0, ge=0, le=10000)  # [m] its front before its stop line then
-    speed: float = Field(0.0, ge=0, le=70)  # [m/s] its speed then
-    vtype: str = "car"
-    violator: bool = False  # ignores the stop and the right of way
-
-
 class Demand(_Model):
     scale: float = Field(1.0, ge=0)  # [-] multiplies every flow's rate
     violator_probability: float = Field(0.0, ge=0, le=1)  # [-] share of foes that roll the stop
@@ -91,16 +46,6 @@ class Demand(_Model):
     vtypes: dict[str, VType] = Field(default_factory=lambda: {"car": VType()})
     trial: Trial | None = None  # one scripted car (the gap-acceptance experiment)
     vehicles: tuple[Vehicle, ...] = ()  # scripted road users (e.g. the Fig 3 situation)
-
-
-class Ego(_Model):
-    approach: str = "S2C"  # edge id the ego arrives on
-    turn: Literal["left", "through", "right"] = "left"
-    insert_time: float = Field(0.0, ge=0)  # [s] when the ego appears
-    #: [m] the ego appears this far before its stop line and drives up to it, behind any
-    #: queue (0: it appears stopped at the line, as in the gap-acceptance experiment)
-    approach_distance: float = Field(0.0, ge=0, le=1000)
-    vtype: VType = VType()
 
 
 class Rates(_Model):

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from drivermodel.traffic.config import EgoSpec, FlowSpec, TrafficConfig, VehicleSpec
+from drivermodel.traffic.config import Ego, Flow, TrafficConfig, Vehicle
 from drivermodel.traffic.session import TrafficSession
 
 EGO_TIME = 3.0  # [s] the ego is inserted (and arrives) at its stop line
@@ -18,7 +18,7 @@ EGO_TIME = 3.0  # [s] the ego is inserted (and arrives) at its stop line
 def _session(net_file, vehicles=(), **kw) -> TrafficSession:
     cfg = TrafficConfig(
         net_file=net_file,
-        ego=EgoSpec(insert_time=EGO_TIME),
+        ego=Ego(insert_time=EGO_TIME),
         vehicles=tuple(vehicles),
         courtesy_timeout=kw.pop("courtesy_timeout", 1e3),
         **kw,
@@ -42,9 +42,9 @@ def _watch(ts: TrafficSession, foe_id: str, until: float) -> list[tuple[float, b
     return rows
 
 
-def _foe(approach: str, depart: float, movement: str = "through") -> VehicleSpec:
+def _foe(approach: str, depart: float, movement: str = "through") -> Vehicle:
     # standing at its stop line (front 0.5 m behind it) from ``depart``
-    return VehicleSpec(approach, movement, depart=depart, distance=0.5, speed=0.0)
+    return Vehicle(approach=approach, movement=movement, depart=depart, distance=0.5, speed=0.0)
 
 
 def test_ego_first_holds_a_crossing_car_that_arrives_later(net) -> None:
@@ -117,9 +117,9 @@ def test_start_forecast_against_sumo(net) -> None:
     forecast errs early rather than late (the safe side); the long tail is foes waiting for
     other foes. The test asks |median| <= 1.0 s and at least half within 1.5 s.
     """
-    flows = tuple(FlowSpec(a, "through", 300.0) for a in ("E2C", "W2C", "N2C")) + (
-        FlowSpec("N2C", "left", 300.0),
-    )
+    flows = tuple(
+        Flow(approach=a, movement="through", veh_per_hour=300.0) for a in ("E2C", "W2C", "N2C")
+    ) + (Flow(approach="N2C", movement="left", veh_per_hour=300.0),)
     cfg = dict(flows=flows, courtesy_timeout=0.05, end_time=400.0)
     with _session(net("allway_stop"), **cfg) as ts:
         forecast: dict[tuple[str, str], float] = {}
@@ -145,8 +145,10 @@ def test_start_forecast_against_sumo(net) -> None:
 def test_a_violator_is_seen_by_its_kinematics(net) -> None:
     """A violator that rolls through at speed is seen with its real time to arrival
     (distance / speed, nothing forecast), and reaches the zone when that said."""
-    v = VehicleSpec("E2C", "through", depart=EGO_TIME + 1.0, distance=60.0, speed=13.9,
-                    violator=True)  # fmt: skip
+    v = Vehicle(
+        approach="E2C", movement="through", depart=EGO_TIME + 1.0, distance=60.0, speed=13.9,
+        violator=True,
+    )  # fmt: skip
     with _session(net("allway_stop"), [v]) as ts:
         predicted: list[tuple[float, float]] = []
         t_inside = None

@@ -10,7 +10,7 @@ import libsumo
 import numpy as np
 import pytest
 
-from drivermodel.traffic.config import EgoSpec, FlowSpec, TrafficConfig
+from drivermodel.traffic.config import Ego, Flow, TrafficConfig
 from drivermodel.traffic.session import EGO_ID, TrafficSession
 
 
@@ -95,8 +95,8 @@ def _ego_in_zone(ts: TrafficSession, zone, ego_s: float) -> bool:
 
 def test_foes_brake_and_nothing_passes_the_zone_while_the_ego_is_in_it(net, scripted) -> None:
     """Priority junction, major-road ego turns left and stalls in the oncoming lane's zone."""
-    flows = (FlowSpec("E2C", "through", 900.0),)
-    with _session(net("priority"), flows=flows, ego=EgoSpec("W2C", "left")) as ts:
+    flows = (Flow(approach="E2C", movement="through", veh_per_hour=900.0),)
+    with _session(net("priority"), flows=flows, ego=Ego(approach="W2C", turn="left")) as ts:
         zone = next(z for z in ts.conflict_zones if z.foe_paths[0].movement == "E2C->C2W")
         span = zone.foe_paths[0]
         ego = scripted(ts, speed=3.0)
@@ -167,10 +167,8 @@ def test_allway_foe_that_arrives_after_the_ego_waits_for_it(net, scripted) -> No
 def test_allway_foe_that_arrived_first_goes_first(net, scripted) -> None:
     """Foes arrive before the ego (inserted at 20 s) and, with a 10 s jmAllwayStopWait, still
     stand at their stop line when it arrives: they go first and are never held."""
-    flows = (FlowSpec("E2C", "through", 1800.0, begin=0.0, end=8.0),)
-    cfg = dict(
-        flows=flows, ego=EgoSpec(insert_time=20.0), allway_stop_wait=10.0, courtesy_timeout=1e3
-    )
+    flows = (Flow(approach="E2C", movement="through", veh_per_hour=1800.0, begin=0.0, end=8.0),)
+    cfg = dict(flows=flows, ego=Ego(insert_time=20.0), allway_stop_wait=10.0, courtesy_timeout=1e3)
     with _session(net("allway_stop"), **cfg) as ts:
         ego = scripted(ts, speed=5.0)
         ego.tick()
@@ -213,7 +211,7 @@ def test_courtesy_timeout_lets_a_held_foe_go_when_the_ego_hesitates(net, scripte
 
 
 def test_forced_go_into_an_unsafe_gap_is_a_recorded_collision(net, tmp_path: Path) -> None:
-    with _session(net("priority"), ego=EgoSpec("W2C", "left"), output_dir=tmp_path) as ts:
+    with _session(net("priority"), ego=Ego(approach="W2C", turn="left"), output_dir=tmp_path) as ts:
         _add_foe("fast", ["E2C", "C2W"], depart_pos=179.0)
         ts.step()
         assert not ts.perceive().ego_has_right_of_way  # oncoming car 1.4 s away
@@ -236,9 +234,9 @@ def test_forced_go_into_an_unsafe_gap_is_a_recorded_collision(net, tmp_path: Pat
 
 def _foe_trajectories(net_file: Path, seed: int) -> list[tuple]:
     flows = (
-        FlowSpec("E2C", "through", 500.0),
-        FlowSpec("N2C", "left", 300.0),
-        FlowSpec("W2C", "through", 400.0),
+        Flow(approach="E2C", movement="through", veh_per_hour=500.0),
+        Flow(approach="N2C", movement="left", veh_per_hour=300.0),
+        Flow(approach="W2C", movement="through", veh_per_hour=400.0),
     )
     cfg = TrafficConfig(net_file=net_file, flows=flows, seed=seed, violator_probability=0.3)
     rows = []
@@ -284,7 +282,7 @@ def test_lifecycle_close_idempotent_context_manager_and_single_session(net) -> N
 
 def test_bad_ego_movement_is_rejected_before_sumo_starts(net) -> None:
     with pytest.raises(ValueError, match="no|not in"):
-        _session(net("allway_stop"), ego=EgoSpec("C2S", "left"))
+        _session(net("allway_stop"), ego=Ego(approach="C2S", turn="left"))
 
 
 def _row_after(ts: TrafficSession, steps: int) -> bool:
@@ -313,7 +311,7 @@ def test_twoway_stop_minor_ego_yields_to_the_major_road(net) -> None:
 
 
 def test_priority_major_left_turner_yields_to_oncoming_not_to_minor(net) -> None:
-    with _session(net("priority"), ego=EgoSpec("W2C", "left")) as ts:
+    with _session(net("priority"), ego=Ego(approach="W2C", turn="left")) as ts:
         assert _row_after(ts, 2)
         _add_foe("minor", ["S2C", "C2N"], depart_pos=150.0)  # minor road: yields to the ego
         assert _row_after(ts, 20)
@@ -356,7 +354,10 @@ def test_violators_roll_through_the_stop(net, p_violate: float) -> None:
 def test_foe_states_match_sumo(net) -> None:
     """Positions from the lane geometry and accelerations from speed differences agree with
     SUMO's own values, also on the curved internal lanes."""
-    flows = (FlowSpec("E2C", "left", 600.0), FlowSpec("N2C", "through", 600.0))
+    flows = (
+        Flow(approach="E2C", movement="left", veh_per_hour=600.0),
+        Flow(approach="N2C", movement="through", veh_per_hour=600.0),
+    )
     with _session(net("allway_stop"), flows=flows) as ts:
         x0, y0, h0 = ts.ego_initial_pose()
         checked = 0
@@ -382,7 +383,7 @@ def test_foe_states_match_sumo(net) -> None:
     ("W2C", "left", "C2N_0"),
 ])  # fmt: skip
 def test_every_turn_hands_back_on_its_exit_lane(net, scripted, variant, approach, turn, exit_lane):
-    with _session(net(variant), ego=EgoSpec(approach, turn)) as ts:
+    with _session(net(variant), ego=Ego(approach=approach, turn=turn)) as ts:
         ego = scripted(ts, speed=6.0)
         ego.going = True
         while not ts.hand_back():
@@ -395,7 +396,10 @@ def test_every_turn_hands_back_on_its_exit_lane(net, scripted, variant, approach
 def test_sumo_alone_reference_runs_and_respects_the_open_session(net) -> None:
     from drivermodel.traffic.reference import sumo_alone_wall_time
 
-    cfg = TrafficConfig(net_file=net("allway_stop"), flows=(FlowSpec("E2C", "through", 600.0),))
+    cfg = TrafficConfig(
+        net_file=net("allway_stop"),
+        flows=(Flow(approach="E2C", movement="through", veh_per_hour=600.0),),
+    )
     assert sumo_alone_wall_time(cfg, duration=5.0) > 0.0
     with TrafficSession(cfg, np.random.default_rng(0)):
         with pytest.raises(RuntimeError, match="close it"):
@@ -409,7 +413,7 @@ def test_minor_road_foe_yields_to_the_major_road_ego(net) -> None:
     standstill gap. (The merge zone runs 11.7 m along the ego's path to the junction exit,
     longer than a following gap, so a yielding foe following the ego is in the zone's upstream
     end while the ego's rear is still in its downstream end.)"""
-    with _session(net("priority"), ego=EgoSpec("W2C", "left")) as ts:
+    with _session(net("priority"), ego=Ego(approach="W2C", turn="left")) as ts:
         # 34.8 m (184.8 - 150, 2.5 s at 13.9 m/s) from its stop line, 3.8 s from the zone:
         # unbraked it would be in the zone with the ego (which occupies it from 3.1 s to 6.4 s)
         _add_foe("minor", ["S2C", "C2N"], depart_pos=150.0)
@@ -422,7 +426,7 @@ def test_minor_road_foe_yields_to_the_major_road_ego(net) -> None:
         assert span.s_exit == pytest.approx(foe_exit)
         np.testing.assert_allclose(ts.ego_path.point_at(zone.ego_s_exit), [1.6, 15.2], atol=1e-9)
         ego_len = ts.config.ego.vtype.length  # [m]
-        min_gap = next(v for v in ts.config.vtypes if v.id == "car").min_gap  # [m] standstill
+        min_gap = ts.config.vtypes["car"].min_gap  # [m] standstill
         s = ts.perceive().ego_s
         min_speed = math.inf
         ego_entered = False

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from drivermodel.traffic import EgoSpec, FlowSpec, TrafficConfig, TrafficSession
+from drivermodel.traffic import Ego, Flow, TrafficConfig, TrafficSession
 
 
 @pytest.mark.slow
@@ -18,12 +18,14 @@ def test_gap_accepting_ego_in_heavy_traffic(net, variant, approach, major, minor
     """Every movement loaded; the ego waits for the right of way and a 4 s gap in every
     conflict zone, then turns left: it gets through, is handed back, and nobody collides."""
     flows = tuple(
-        FlowSpec(a, m, major if a in ("E2C", "W2C") else minor)
+        Flow(approach=a, movement=m, veh_per_hour=major if a in ("E2C", "W2C") else minor)
         for a in ("N2C", "E2C", "W2C", "S2C")
         for m in ("left", "through", "right")
     )
     cfg = TrafficConfig(
-        net_file=net(variant), flows=flows, ego=EgoSpec(approach, "left", insert_time=20.0)
+        net_file=net(variant),
+        flows=flows,
+        ego=Ego(approach=approach, turn="left", insert_time=20.0),
     )
     with TrafficSession(cfg, np.random.default_rng(3)) as ts:
         path = ts.ego_path

@@ -7,17 +7,17 @@ from pathlib import Path
 
 import pytest
 
-from drivermodel.traffic.config import EgoSpec, FlowSpec, TrafficConfig, VTypeSpec
+from drivermodel.traffic.config import Ego, Flow, TrafficConfig, VType
 from drivermodel.traffic.sumo_setup import routes_xml, sumo_command
 
 
 def _cfg(net, **kw) -> TrafficConfig:
     flows = (
-        FlowSpec("N2C", "through", 360.0, begin=10.0),
-        FlowSpec("E2C", "left", 720.0, vtype="slow", end=100.0),
-        FlowSpec("W2C", "right", 0.0),
+        Flow(approach="N2C", movement="through", veh_per_hour=360.0, begin=10.0),
+        Flow(approach="E2C", movement="left", veh_per_hour=720.0, vtype="slow", end=100.0),
+        Flow(approach="W2C", movement="right", veh_per_hour=0.0),
     )
-    vtypes = (VTypeSpec("car"), VTypeSpec("slow", max_speed=8.0, sigma=0.2))
+    vtypes = {"car": VType(), "slow": VType(max_speed=8.0, sigma=0.2)}
     return TrafficConfig(net("allway_stop"), flows=flows, vtypes=vtypes, **kw)
 
 
@@ -59,7 +59,9 @@ def test_command_has_the_required_options(net, tmp_path: Path) -> None:
 
 
 def test_unknown_movement_in_a_flow_is_rejected(net) -> None:
-    cfg = TrafficConfig(net("allway_stop"), flows=(FlowSpec("C2N", "left", 10.0),))
+    cfg = TrafficConfig(
+        net("allway_stop"), flows=(Flow(approach="C2N", movement="left", veh_per_hour=10.0),)
+    )
     with pytest.raises(ValueError):
         routes_xml(cfg, cfg.net_file)
-    assert EgoSpec().approach == "S2C"
+    assert Ego().approach == "S2C"

@@ -10,10 +10,10 @@ import pytest
 from drivermodel.traffic import geometry as geo
 from drivermodel.traffic import network as nw
 from drivermodel.traffic.config import (
-    EgoSpec,
-    FlowSpec,
+    Ego,
+    Flow,
     TrafficConfig,
-    VTypeSpec,
+    VType,
     exit_edge,
     net_edges,
     read_net,
@@ -172,12 +172,17 @@ def test_right_of_way_table(net) -> None:
     [
         (lambda f: TrafficConfig(f, step_length=0.0), "step_length"),
         (lambda f: TrafficConfig(f, violator_probability=1.5), "violator_probability"),
-        (lambda f: TrafficConfig(f, flows=(FlowSpec("N2C", "left", 100, vtype="bus"),)), "bus"),
+        (
+            lambda f: TrafficConfig(
+                f, flows=(Flow(approach="N2C", movement="left", veh_per_hour=100, vtype="bus"),)
+            ),
+            "bus",
+        ),
         (lambda f: TrafficConfig(f, fcd=True), "output_dir"),
-        (lambda f: FlowSpec("N2C", "left", -1.0), "veh_per_hour"),
-        (lambda f: FlowSpec("N2C", "uturn", 1.0), "movement"),
-        (lambda f: VTypeSpec("x", decel=5.0, emergency_decel=4.0), "emergency_decel"),
-        (lambda f: EgoSpec(turn="back"), "turn"),
+        (lambda f: Flow(approach="N2C", movement="left", veh_per_hour=-1.0), "veh_per_hour"),
+        (lambda f: Flow(approach="N2C", movement="uturn", veh_per_hour=1.0), "movement"),
+        (lambda f: VType(decel=5.0, emergency_decel=4.0), "emergency_decel"),
+        (lambda f: Ego(turn="back"), "turn"),
     ],
 )
 def test_config_rejects_bad_values(net, build, match) -> None:

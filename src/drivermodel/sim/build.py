@@ -22,50 +22,23 @@ if TYPE_CHECKING:
 
 
 def traffic_config(scenario: Scenario, output_dir: Path | None) -> TrafficConfig:
-    """The traffic adapter's configuration for a scenario."""
-    from drivermodel.traffic.config import (
-        EgoSpec,
-        FlowSpec,
-        TrafficConfig,
-        TrialVehicleSpec,
-        VehicleSpec,
-        VTypeSpec,
-    )
+    """The traffic session's configuration: the scenario's own validated models of the demand
+    and the ego, the flows at their final rates (``demand.scale`` applied)."""
+    from drivermodel.traffic.config import TrafficConfig
 
     d = scenario.demand
-    vtypes = tuple(VTypeSpec(id=name, **vt.model_dump()) for name, vt in d.vtypes.items())
     flows = tuple(
-        FlowSpec(
-            approach=f.approach,
-            movement=f.movement,
-            veh_per_hour=f.veh_per_hour * d.scale,
-            vtype=f.vtype,
-            begin=f.begin,
-            end=f.end,
-        )
+        f.model_copy(update={"veh_per_hour": f.veh_per_hour * d.scale})
         for f in d.flows
         if f.veh_per_hour * d.scale > 0
     )
-    ego = EgoSpec(
-        approach=scenario.ego.approach,
-        turn=scenario.ego.turn,
-        vtype=VTypeSpec(id="ego", **scenario.ego.vtype.model_dump()),
-        insert_time=scenario.ego.insert_time,
-        approach_distance=scenario.ego.approach_distance,
-    )
-    tr = d.trial
-    trial = (
-        TrialVehicleSpec(tr.approach, tr.movement, tr.time, tr.tta, tr.distance, tr.vtype)
-        if tr is not None
-        else None
-    )
     return TrafficConfig(
         net_file=scenario.net_file,
-        trial=trial,
-        vehicles=tuple(VehicleSpec(**v.model_dump()) for v in d.vehicles),
+        trial=d.trial,
+        vehicles=d.vehicles,
         flows=flows,
-        vtypes=vtypes,
-        ego=ego,
+        vtypes=dict(d.vtypes),
+        ego=scenario.ego,
         step_length=scenario.rates.traffic_step,
         seed=scenario.run.seed,
         violator_probability=d.violator_probability,

@@ -5,10 +5,12 @@ when it starts.
 """
 
 from drivermodel.traffic.config import (
-    EgoSpec,
-    FlowSpec,
+    Ego,
+    Flow,
     TrafficConfig,
-    VTypeSpec,
+    Trial,
+    Vehicle,
+    VType,
     exit_edge,
     net_edges,
 )
@@ -26,8 +28,8 @@ __all__ = [
     "CollisionRecord",
     "ConflictObservation",
     "ConflictZone",
-    "EgoSpec",
-    "FlowSpec",
+    "Ego",
+    "Flow",
     "FoePathSpan",
     "FoePathState",
     "FoeState",
@@ -35,7 +37,9 @@ __all__ = [
     "TrafficConfig",
     "TrafficSession",
     "TurnPath",
-    "VTypeSpec",
+    "Trial",
+    "VType",
+    "Vehicle",
     "exit_edge",
     "net_edges",
 ]

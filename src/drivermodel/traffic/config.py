@@ -1,7 +1,10 @@
 """Traffic configuration: vehicle types, demand, the ego, and the SUMO session's options.
 
-All values SI. The helpers ``net_edges`` and ``exit_edge`` read a network with sumolib and
-start no simulation; the scenario parser uses them to validate edges and turns.
+``VType``, ``Flow``, ``Trial``, ``Vehicle`` and ``Ego`` are the one validated model of each of
+these inputs: the scenario file's tables are parsed into them (``drivermodel.scenario``) and
+the session gets the same objects (``TrafficConfig``). All values SI. The helpers
+``net_edges`` and ``exit_edge`` read a network with sumolib and start no simulation; the
+scenario parser uses them to validate edges and turns.
 """
 
 from __future__ import annotations
@@ -9,7 +12,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, StrictBool, model_validator
 
 from drivermodel.traffic.arbitration import SIMULTANEOUS
 from drivermodel.traffic.perception import PredictionParams
@@ -17,92 +22,61 @@ from drivermodel.traffic.perception import PredictionParams
 TURNS: dict[str, str] = {"left": "l", "through": "s", "right": "r"}  # movement -> SUMO dir
 
 
-def _positive(name: str, value: float) -> None:
-    if not value > 0.0:
-        raise ValueError(f"{name} = {value}: expected > 0")
+#: [veh/h] a flow's rate (times demand.scale) is 0 or within these: below, SUMO's exponential
+#: headways overflow; above, one a second, beyond any approach's saturation flow (~1900 veh/h)
+MIN_FLOW, MAX_FLOW = 0.01, 3600.0
+#: the SUMO vType id of the ego
+EGO_VTYPE = "ego"
+
+Turn = Literal["left", "through", "right"]
 
 
-def _non_negative(name: str, value: float) -> None:
-    if not value >= 0.0:
-        raise ValueError(f"{name} = {value}: expected >= 0")
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
 
 
-@dataclass(frozen=True)
-class VTypeSpec:
-    """A SUMO vehicle type (Krauss car-following model, SUMO's defaults for a passenger car)."""
+class VType(_Model):
+    """A SUMO vehicle type (Krauss car-following model, SUMO's defaults for a passenger car);
+    its id is its name in the scenario's ``[demand.vtypes]`` ("ego" for the ego's)."""
 
-    id: str
-    accel: float = 2.6  # [m/s^2] maximum acceleration
-    decel: float = 4.5  # [m/s^2] comfortable deceleration
-    emergency_decel: float = 9.0  # [m/s^2] physically possible deceleration
-    length: float = 4.6  # [m]
-    width: float = 1.8  # [m]
-    min_gap: float = 2.5  # [m] standstill gap to the leader
-    max_speed: float = 13.9  # [m/s]
-    sigma: float = 0.5  # [-] Krauss driver imperfection
-    tau: float = 1.0  # [s] desired time headway
-    speed_factor: float = 1.0  # [-] multiplier on the lane speed limit
+    accel: float = Field(2.6, gt=0, le=20)  # [m/s^2] maximum acceleration
+    decel: float = Field(4.5, gt=0, le=20)  # [m/s^2] comfortable deceleration
+    emergency_decel: float = Field(9.0, gt=0, le=20)  # [m/s^2] physical maximum deceleration
+    length: float = Field(4.6, gt=0, le=30)  # [m] (a car ~4.6, an articulated truck ~18)
+    width: float = Field(1.8, gt=0, le=5)  # [m]
+    min_gap: float = Field(2.5, ge=0, le=50)  # [m] standstill gap to the leader
+    max_speed: float = Field(13.9, gt=0, le=70)  # [m/s]
+    sigma: float = Field(0.5, ge=0, le=1)  # [-] Krauss driver imperfection
+    tau: float = Field(1.0, gt=0, le=10)  # [s] desired time headway
+    speed_factor: float = Field(1.0, gt=0, le=5)  # [-] multiplier on the lane speed limit
 
-    def __post_init__(self) -> None:
-        for name in ("accel", "decel", "emergency_decel", "length", "width", "max_speed", "tau"):
-            _positive(f"VTypeSpec({self.id!r}).{name}", getattr(self, name))
-        _non_negative(f"VTypeSpec({self.id!r}).min_gap", self.min_gap)
-        _positive(f"VTypeSpec({self.id!r}).speed_factor", self.speed_factor)
-        if not 0.0 <= self.sigma <= 1.0:
-            raise ValueError(f"VTypeSpec({self.id!r}).sigma = {self.sigma}: expected 0..1")
-        if self.emergency_decel < self.decel:
-            raise ValueError(f"VTypeSpec({self.id!r}): emergency_decel < decel")
+    @model_validator(mode="after")
+    def _decel_ok(self) -> VType:
+        if self.decel > self.emergency_decel:
+            raise ValueError(
+                f"decel = {self.decel}: at most emergency_decel = {self.emergency_decel}"
+            )
+        return self
 
 
-@dataclass(frozen=True)
-class FlowSpec:
+class Flow(_Model):
     """Poisson demand for one movement: SUMO ``period="exp(rate)"``."""
 
-    approach: str  # approach edge id, e.g. "N2C"
-    movement: str  # "left" | "through" | "right"
-    veh_per_hour: float  # [veh/h]
-    vtype: str = "car"  # id of a VTypeSpec
-    begin: float = 0.0  # [s]
-    end: float | None = None  # [s]; None = until the session's end_time (or 24 h)
+    approach: str  # edge id the flow enters the junction from, e.g. "N2C"
+    movement: Turn
+    veh_per_hour: float = Field(ge=0, le=MAX_FLOW)  # [veh/h] mean rate of Poisson arrivals
+    vtype: str = "car"  # name of a VType
+    begin: float = Field(0.0, ge=0, le=86400)  # [s]
+    end: float | None = Field(None, gt=0, le=86400)  # [s]; None: the whole run
 
-    def __post_init__(self) -> None:
-        if self.movement not in TURNS:
-            raise ValueError(f"FlowSpec.movement = {self.movement!r}: expected {sorted(TURNS)}")
-        _non_negative(f"FlowSpec({self.approach}).veh_per_hour", self.veh_per_hour)
-        _non_negative(f"FlowSpec({self.approach}).begin", self.begin)
+    @model_validator(mode="after")
+    def _end_ok(self) -> Flow:
         if self.end is not None and self.end <= self.begin:
-            raise ValueError(f"FlowSpec({self.approach}).end = {self.end}: expected > begin")
+            raise ValueError(f"end = {self.end}: after begin = {self.begin}")
+        return self
 
 
-@dataclass(frozen=True)
-class VehicleSpec:
-    """One scripted road user driven by SUMO like the flows' (it stops at its stop line and
-    keeps SUMO's junction model): it appears at ``depart`` with its front ``distance`` before
-    its stop line at ``speed``. ``violator``: it ignores the right of way and the stop (SUMO
-    speed mode 23), as the flows' drawn violators do. Its SUMO id is ``VehicleSpec.sumo_id``."""
-
-    approach: str  # approach edge id
-    movement: str = "through"  # "left" | "through" | "right"
-    depart: float = 0.0  # [s] simulation time it appears
-    distance: float = 50.0  # [m] its front bumper's distance before its stop line then
-    speed: float = 0.0  # [m/s] its speed then
-    vtype: str = "car"
-    violator: bool = False
-
-    def __post_init__(self) -> None:
-        if self.movement not in TURNS:
-            raise ValueError(f"VehicleSpec.movement = {self.movement!r}: expected {sorted(TURNS)}")
-        _non_negative(f"VehicleSpec({self.approach}).depart", self.depart)
-        _non_negative(f"VehicleSpec({self.approach}).distance", self.distance)
-        _non_negative(f"VehicleSpec({self.approach}).speed", self.speed)
-
-    def sumo_id(self, index: int) -> str:
-        """Its vehicle id in SUMO (``index`` is its place in ``TrafficConfig.vehicles``)."""
-        return f"v{index}_{self.approach}_{self.movement}"
-
-
-@dataclass(frozen=True)
-class TrialVehicleSpec:
+class Trial(_Model):
     """One conflicting car that appears at a given time-to-arrival and distance from the ego's
     conflict zone and drives on at constant speed ``distance / tta`` (the gap-acceptance
     experiment of Zgonnikov, Abbink & Markkula 2022: an oncoming car "appears" at TTA, d).
@@ -112,21 +86,12 @@ class TrialVehicleSpec:
     brakes nor yields, as the experiment's scripted car did not).
     """
 
-    approach: str = "E2C"  # approach edge id
-    movement: str = "through"  # "left" | "through" | "right"
-    time: float = 0.0  # [s] simulation time at which it appears
-    tta: float = 5.0  # [s] time-to-arrival at the conflict zone when it appears
-    distance: float = 120.0  # [m] distance to the conflict zone when it appears
+    approach: str = "E2C"  # edge id
+    movement: Turn = "through"
+    time: float = Field(0.0, ge=0, le=3600)  # [s] when it appears
+    tta: float = Field(gt=0, le=3600)  # [s] its time-to-arrival at the conflict zone then
+    distance: float = Field(gt=0, le=10000)  # [m] its distance to the conflict zone then
     vtype: str = "car"
-
-    def __post_init__(self) -> None:
-        if self.movement not in TURNS:
-            raise ValueError(
-                f"TrialVehicleSpec.movement = {self.movement!r}: expected {sorted(TURNS)}"
-            )
-        _positive("TrialVehicleSpec.tta", self.tta)
-        _positive("TrialVehicleSpec.distance", self.distance)
-        _non_negative("TrialVehicleSpec.time", self.time)
 
     @property
     def speed(self) -> float:
@@ -134,23 +99,35 @@ class TrialVehicleSpec:
         return self.distance / self.tta
 
 
-@dataclass(frozen=True)
-class EgoSpec:
+class Vehicle(_Model):
+    """One scripted road user driven by SUMO like the flows' (it stops at its stop line and
+    keeps SUMO's junction model): it appears at ``depart`` with its front ``distance`` before
+    its stop line at ``speed``. ``violator``: it ignores the right of way and the stop (SUMO
+    speed mode 23), as the flows' drawn violators do. Its SUMO id is ``Vehicle.sumo_id``."""
+
+    approach: str  # edge id
+    movement: Turn = "through"
+    depart: float = Field(0.0, ge=0, le=86400)  # [s] when it appears
+    distance: float = Field(50.0, ge=0, le=10000)  # [m] its front before its stop line then
+    speed: float = Field(0.0, ge=0, le=70)  # [m/s] its speed then
+    vtype: str = "car"
+    violator: StrictBool = False  # ignores the stop and the right of way
+
+    def sumo_id(self, index: int) -> str:
+        """Its vehicle id in SUMO (``index`` is its place in ``TrafficConfig.vehicles``)."""
+        return f"v{index}_{self.approach}_{self.movement}"
+
+
+class Ego(_Model):
     """The driven vehicle: where it starts and which way it turns."""
 
-    approach: str = "S2C"  # approach edge id
-    turn: str = "left"  # "left" | "through" | "right"
-    vtype: VTypeSpec = field(default_factory=lambda: VTypeSpec("ego"))
-    insert_time: float = 0.0  # [s] simulation time at which the ego is inserted
-    #: [m] the ego's front bumper starts this far before its stop line and drives up to it
-    #: (0: it is inserted stopped at the line, as in the gap-acceptance experiment)
-    approach_distance: float = 0.0
-
-    def __post_init__(self) -> None:
-        if self.turn not in TURNS:
-            raise ValueError(f"EgoSpec.turn = {self.turn!r}: expected {sorted(TURNS)}")
-        _non_negative("EgoSpec.insert_time", self.insert_time)
-        _non_negative("EgoSpec.approach_distance", self.approach_distance)
+    approach: str = "S2C"  # edge id the ego arrives on
+    turn: Turn = "left"
+    insert_time: float = Field(0.0, ge=0, le=3600)  # [s] when the ego appears
+    #: [m] the ego appears this far before its stop line and drives up to it, behind any
+    #: queue (0: it appears stopped at the line, as in the gap-acceptance experiment)
+    approach_distance: float = Field(0.0, ge=0, le=1000)
+    vtype: VType = VType()
 
 
 @dataclass(frozen=True)
@@ -165,11 +142,11 @@ class TrafficConfig:
     """
 
     net_file: Path
-    flows: tuple[FlowSpec, ...] = ()
-    vtypes: tuple[VTypeSpec, ...] = (VTypeSpec("car"),)
-    ego: EgoSpec = field(default_factory=EgoSpec)
-    trial: TrialVehicleSpec | None = None  # the gap-acceptance experiment's single car
-    vehicles: tuple[VehicleSpec, ...] = ()  # scripted road users (SUMO drives them)
+    flows: tuple[Flow, ...] = ()  # at their final rates (the scenario's demand.scale applied)
+    vtypes: dict[str, VType] = field(default_factory=lambda: {"car": VType()})  # by SUMO id
+    ego: Ego = Ego()
+    trial: Trial | None = None  # the gap-acceptance experiment's single car
+    vehicles: tuple[Vehicle, ...] = ()  # scripted road users (SUMO drives them)
     step_length: float = 0.05  # [s] SUMO step
     seed: int = 0  # SUMO --seed
     violator_probability: float = 0.0  # [-] share of stop-sign foes that ignore the stop
@@ -189,10 +166,13 @@ class TrafficConfig:
     simultaneous: float = SIMULTANEOUS  # [s] all-way stop: arrivals this close are a tie
 
     def __post_init__(self) -> None:
+        """The session's own options, and the references between the validated models."""
         for name in ("step_length", "courtesy_timeout", "stopped_speed", "perception_range"):
-            _positive(f"TrafficConfig.{name}", getattr(self, name))
+            if not getattr(self, name) > 0.0:
+                raise ValueError(f"TrafficConfig.{name} = {getattr(self, name)}: expected > 0")
         for name in ("allway_stop_wait", "stop_line_tolerance", "priority_horizon"):
-            _non_negative(f"TrafficConfig.{name}", getattr(self, name))
+            if not getattr(self, name) >= 0.0:
+                raise ValueError(f"TrafficConfig.{name} = {getattr(self, name)}: expected >= 0")
         if not 0.0 <= self.violator_probability <= 1.0:
             raise ValueError(
                 f"TrafficConfig.violator_probability = {self.violator_probability}: expected 0..1"
@@ -201,19 +181,17 @@ class TrafficConfig:
             raise ValueError("TrafficConfig.fcd = True needs an output_dir")
         if self.end_time is not None and self.end_time <= self.ego.insert_time:
             raise ValueError("TrafficConfig.end_time must come after the ego's insert_time")
-        ids = [v.id for v in self.vtypes]
-        if len(set(ids)) != len(ids):
-            raise ValueError(f"TrafficConfig.vtypes: duplicate ids in {ids}")
-        if self.ego.vtype.id in ids and self.ego.vtype not in self.vtypes:
-            raise ValueError(f"ego vtype id {self.ego.vtype.id!r} clashes with a flow vtype")
-        if self.trial is not None and self.trial.vtype not in ids:
-            raise ValueError(f"TrialVehicleSpec.vtype = {self.trial.vtype!r}: not in {ids}")
+        ids = sorted(self.vtypes)
+        if EGO_VTYPE in self.vtypes and self.vtypes[EGO_VTYPE] != self.ego.vtype:
+            raise ValueError(f"vtype id {EGO_VTYPE!r} is the ego's: name the flows' type otherwise")
+        if self.trial is not None and self.trial.vtype not in self.vtypes:
+            raise ValueError(f"trial.vtype = {self.trial.vtype!r}: not in {ids}")
         for f in self.flows:
-            if f.vtype not in ids:
-                raise ValueError(f"FlowSpec({f.approach}).vtype = {f.vtype!r}: not in {ids}")
+            if f.vtype not in self.vtypes:
+                raise ValueError(f"flow ({f.approach}).vtype = {f.vtype!r}: not in {ids}")
         for v in self.vehicles:
-            if v.vtype not in ids:
-                raise ValueError(f"VehicleSpec({v.approach}).vtype = {v.vtype!r}: not in {ids}")
+            if v.vtype not in self.vtypes:
+                raise ValueError(f"vehicle ({v.approach}).vtype = {v.vtype!r}: not in {ids}")
 
 
 @lru_cache(maxsize=8)

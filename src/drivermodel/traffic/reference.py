@@ -16,7 +16,7 @@ from pathlib import Path
 
 from drivermodel.traffic import session as _session
 from drivermodel.traffic import sumo, sumo_setup
-from drivermodel.traffic.config import TrafficConfig, exit_edge, read_net
+from drivermodel.traffic.config import EGO_VTYPE, TrafficConfig, exit_edge, read_net
 
 
 def sumo_alone_wall_time(config: TrafficConfig, duration: float) -> float:
@@ -48,7 +48,7 @@ def _run_alone(config: TrafficConfig, duration: float) -> float:
             ls.vehicle.add(
                 _session.EGO_ID,
                 "r_ego",
-                typeID=ego.vtype.id,
+                typeID=EGO_VTYPE,
                 depart=repr(float(ego.insert_time)),
                 departPos=repr(float(length) - _session.STOP_LINE_SETBACK),
                 departSpeed="0",

@@ -52,7 +52,7 @@ import numpy as np
 
 from drivermodel.traffic import sumo, sumo_setup
 from drivermodel.traffic.arbitration import AllWayStopArbiter
-from drivermodel.traffic.config import TrafficConfig, exit_edge
+from drivermodel.traffic.config import EGO_VTYPE, TrafficConfig, exit_edge
 from drivermodel.traffic.foes import FoeTracker, KnownVehicle
 from drivermodel.traffic.network import ConflictZone, TurnPath
 from drivermodel.traffic.perception import (
@@ -211,7 +211,7 @@ class TrafficSession:
         ls.vehicle.add(
             EGO_ID,
             "r_ego",
-            typeID=cfg.ego.vtype.id,
+            typeID=EGO_VTYPE,
             depart=repr(float(cfg.ego.insert_time)),
             departLane="0",
             departPos=repr(float(approach_len) - setback),

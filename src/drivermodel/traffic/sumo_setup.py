@@ -8,15 +8,15 @@ from __future__ import annotations
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-from drivermodel.traffic.config import TrafficConfig, VTypeSpec, exit_edge, read_net
+from drivermodel.traffic.config import EGO_VTYPE, TrafficConfig, VType, exit_edge, read_net
 
 FLOW_HORIZON = 86400.0  # [s] end of a flow without an end when the session has no end_time
 
 
-def vtype_xml(v: VTypeSpec, allway_stop_wait: float) -> str:
+def vtype_xml(vid: str, v: VType, allway_stop_wait: float) -> str:
     """One ``<vType>`` (Krauss); speedDev 0 so that ``speed_factor`` is exactly the factor."""
     return (
-        f'    <vType id={quoteattr(v.id)} accel="{v.accel!r}" decel="{v.decel!r}" '
+        f'    <vType id={quoteattr(vid)} accel="{v.accel!r}" decel="{v.decel!r}" '
         f'emergencyDecel="{v.emergency_decel!r}" length="{v.length!r}" width="{v.width!r}" '
         f'minGap="{v.min_gap!r}" maxSpeed="{v.max_speed!r}" sigma="{v.sigma!r}" '
         f'tau="{v.tau!r}" speedFactor="{v.speed_factor!r}" speedDev="0" '
@@ -24,16 +24,22 @@ def vtype_xml(v: VTypeSpec, allway_stop_wait: float) -> str:
     )
 
 
+def all_vtypes(cfg: TrafficConfig) -> dict[str, VType]:
+    """Every vehicle type of a session by SUMO id: the demand's and the ego's."""
+    types = dict(cfg.vtypes)
+    types.setdefault(EGO_VTYPE, cfg.ego.vtype)
+    return types
+
+
 def routes_xml(cfg: TrafficConfig, net_file: str | Path) -> str:
-    """Route file: every vType (plus the ego's), one route per movement, one flow per FlowSpec.
+    """Route file: every vType (plus the ego's), one route per movement, one flow per Flow.
 
     Arrivals are Poisson: SUMO ``period="exp(rate)"`` with rate = veh_per_hour / 3600 [1/s].
     Flows enter at the start of their approach edge at the maximum safe speed.
     """
-    types = {v.id: v for v in cfg.vtypes}
-    types.setdefault(cfg.ego.vtype.id, cfg.ego.vtype)
+    types = all_vtypes(cfg)
     rows = ['<?xml version="1.0" encoding="UTF-8"?>\n<routes>\n']
-    rows += [vtype_xml(v, cfg.allway_stop_wait) for v in types.values()]
+    rows += [vtype_xml(vid, v, cfg.allway_stop_wait) for vid, v in types.items()]
     horizon = cfg.end_time if cfg.end_time is not None else FLOW_HORIZON
     routes: dict[str, str] = {}
     flows = []

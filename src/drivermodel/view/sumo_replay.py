@@ -39,7 +39,8 @@ def write_sumo_replay(run_dir: str | Path) -> Path:
     kept its FCD; returns the configuration. Raises :class:`InputError` without FCD."""
     from drivermodel.scenario import load_scenario
     from drivermodel.sim.run import traffic_config
-    from drivermodel.traffic.sumo_setup import vtype_xml
+    from drivermodel.traffic.config import EGO_VTYPE
+    from drivermodel.traffic.sumo_setup import all_vtypes, vtype_xml
 
     run_dir = Path(run_dir)
     fcd = run_dir / "sumo" / "fcd.xml"
@@ -52,12 +53,10 @@ def write_sumo_replay(run_dir: str | Path) -> Path:
         )
     scenario = load_scenario(run_dir / "scenario.toml")
     cfg = traffic_config(scenario, fcd.parent)  # (nothing is written there by this)
-    types = {v.id: v for v in cfg.vtypes}
-    types.setdefault(cfg.ego.vtype.id, cfg.ego.vtype)
     rows = ["<additional>\n"]
-    for v in types.values():
-        row = vtype_xml(v, cfg.allway_stop_wait)
-        if v.id == cfg.ego.vtype.id:
+    for vid, v in all_vtypes(cfg).items():
+        row = vtype_xml(vid, v, cfg.allway_stop_wait)
+        if vid == EGO_VTYPE:
             row = row.replace("/>\n", ' color="red"/>\n')  # the ego stands out
         rows.append(row)
     rows.append("</additional>\n")
