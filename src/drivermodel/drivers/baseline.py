@@ -13,12 +13,13 @@ It then follows the reference turn path by pure pursuit (Coulter 1992) or the tw
 from __future__ import annotations
 
 import math
-from typing import Any, ClassVar, Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
 from drivermodel.drivers.approach import Approach, StopStyle, judge_gap
 from drivermodel.drivers.base import DriverContext
+from drivermodel.polyline import Polyline
 from drivermodel.traffic import ConflictObservation, PerceptionSnapshot
 from drivermodel.vehicle.control import (
     SpeedController,
@@ -26,7 +27,6 @@ from drivermodel.vehicle.control import (
     pedal_for_acceleration,
     pure_pursuit,
 )
-from drivermodel.vehicle.path import Path
 from drivermodel.vehicle.vehicle import Vehicle
 
 
@@ -52,7 +52,6 @@ class BaselineParams(BaseModel):
 class BaselineDriver:
     """Critical-gap go decision + geometric path following. See the module docstring."""
 
-    has_body: ClassVar[bool] = False
     trace_columns = ("safe_gap", "target_speed")
 
     def __init__(self, params: BaselineParams, ctx: DriverContext) -> None:
@@ -73,7 +72,7 @@ class BaselineDriver:
         self._speed = SpeedController(ctx.vehicle)
         self._two_point = TwoPointSteering(ctx.vehicle) if params.steering == "two_point" else None
         self._target_speed = 0.0
-        self._path = Path(ctx.path_xy)
+        self._path = Polyline(ctx.path_xy)
         # the critical-gap rule trusts the rules: a yielding road user never makes the gap
         self.style = StopStyle(
             approach_speed=params.approach_speed,
@@ -152,8 +151,9 @@ class BaselineDriver:
             pedal = min(pedal, pedal_for_acceleration(a_lead, self.ctx.vehicle))
         self.pedal = pedal
 
-    def body_step(self, dt: float, self_aligning_torque: float) -> float:  # no body
-        return self.wheel_angle
+    def integrate(self, vehicle: Vehicle, dt: float, n: int) -> None:
+        """No body: the wheel angle and the pedal hold over the control step."""
+        vehicle.advance(self.wheel_angle, self.pedal, dt, n)
 
     def trace(self) -> dict[str, Any]:
         return {"safe_gap": self._safe, "target_speed": self._target_speed}

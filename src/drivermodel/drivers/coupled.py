@@ -71,7 +71,7 @@ the swing is the run metrics' ``swing_out`` (``drivermodel.metrics.manoeuvre``).
 from __future__ import annotations
 
 import math
-from typing import Any, ClassVar
+from typing import Any
 
 import numpy as np
 
@@ -82,9 +82,9 @@ from drivermodel.drivers.base import DriverContext
 from drivermodel.drivers.coupled_params import CoupledParams
 from drivermodel.drivers.steering_preview import CurvaturePreview
 from drivermodel.errors import InputError
+from drivermodel.polyline import Polyline
 from drivermodel.traffic import ConflictObservation, PerceptionSnapshot
 from drivermodel.vehicle.control import SpeedController, pedal_for_acceleration, pure_pursuit
-from drivermodel.vehicle.path import Path
 from drivermodel.vehicle.vehicle import Vehicle
 
 GOAL_LAG = 0.3  # [rad] a wheel lagging its target more than this plans the regrips for it
@@ -95,8 +95,6 @@ PLAN_EVERY = 5  # control steps per update of the regrip goal and the speed cap
 
 class CoupledDriver:
     """Decision (DDM) + body (muscle arm) + the two coupling paths. See the module docstring."""
-
-    has_body: ClassVar[bool] = True
 
     def __init__(self, params: CoupledParams, ctx: DriverContext) -> None:
         self.p = params
@@ -158,7 +156,7 @@ class CoupledDriver:
         self.x_rel = 0.0  # [-] decision variable in go_reference units
         self._evidence = GapEvidence(math.inf, math.inf)
         self._first: Any = None
-        self._path = Path(ctx.path_xy)
+        self._path = Polyline(ctx.path_xy)
         self.time_at_max = 0.0  # [s] with the go signal at 1 while turning in the junction
         self._speed = SpeedController(ctx.vehicle)
         self._sat = 0.0
@@ -324,9 +322,19 @@ class CoupledDriver:
         return (*(f"grip_{t}" for t in tags), *(f"rim_angle_{t}" for t in tags))
 
     def body_step(self, dt: float, self_aligning_torque: float) -> float:
+        """Advance the body one step against the tyres' self-aligning torque [N m]; return
+        the steering-wheel angle [rad]."""
         self._sat = self_aligning_torque
         w = self.wheel_angle = self.body.step(dt, self_aligning_torque)
         return w
+
+    def integrate(self, vehicle: Vehicle, dt: float, n: int) -> None:
+        """The body and the vehicle together at every body step: the wheel the arms turn
+        steers the car, whose self-aligning torque loads the wheel."""
+        body_step, vehicle_step = self.body_step, vehicle.step
+        sat, pedal = vehicle.self_aligning_torque, self.pedal
+        for _ in range(n):
+            sat = vehicle_step(body_step(dt, sat), pedal, dt)
 
     def trace(self) -> dict[str, Any]:
         b = self.body

@@ -6,10 +6,12 @@ It sets ``SUMO_HOME`` to the eclipse-sumo wheel's folder (:mod:`._sumo_home`).
 
 from drivermodel.traffic import _sumo_home  # noqa: F401  (first: before sumolib/libsumo)
 from drivermodel.traffic.config import (
-    EgoSpec,
-    FlowSpec,
+    Ego,
+    Flow,
     TrafficConfig,
-    VTypeSpec,
+    Trial,
+    Vehicle,
+    VType,
     exit_edge,
     net_edges,
 )
@@ -27,8 +29,8 @@ __all__ = [
     "CollisionRecord",
     "ConflictObservation",
     "ConflictZone",
-    "EgoSpec",
-    "FlowSpec",
+    "Ego",
+    "Flow",
     "FoePathSpan",
     "FoePathState",
     "FoeState",
@@ -36,7 +38,9 @@ __all__ = [
     "TrafficConfig",
     "TrafficSession",
     "TurnPath",
-    "VTypeSpec",
+    "Trial",
+    "VType",
+    "Vehicle",
     "exit_edge",
     "net_edges",
 ]
