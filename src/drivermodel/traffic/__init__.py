@@ -1,10 +1,14 @@
 """The one owner of SUMO (libsumo): session, ego hand-off, stop arbitration, perception.
 
 Importing this package does not import libsumo; a ``TrafficSession`` does so when it starts.
-It sets ``SUMO_HOME`` to the eclipse-sumo wheel's folder (:mod:`._sumo_home`).
+It sets ``SUMO_HOME`` to the eclipse-sumo wheel's folder (``sumo.use_wheel_sumo_home``).
 """
 
-from drivermodel.traffic import _sumo_home  # noqa: F401  (first: before sumolib/libsumo)
+from drivermodel.traffic.sumo import use_wheel_sumo_home
+
+use_wheel_sumo_home()  # first: before sumolib or libsumo is imported
+
+# ruff: noqa: E402
 from drivermodel.traffic.config import (
     Ego,
     Flow,

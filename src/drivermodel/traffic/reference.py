@@ -8,7 +8,6 @@ libsumo themselves.
 
 from __future__ import annotations
 
-import os
 import shutil
 import tempfile
 import time
@@ -34,7 +33,7 @@ def sumo_alone_wall_time(config: TrafficConfig, duration: float) -> float:
 
 def _run_alone(config: TrafficConfig, duration: float) -> float:
     ls = sumo.libsumo()
-    os.environ["SUMO_HOME"] = sumo.sumo_home()
+    sumo.use_wheel_sumo_home()
     net = str(Path(config.net_file).resolve())
     tmp = Path(tempfile.mkdtemp(prefix="drivermodel_sumo_alone_"))
     try:

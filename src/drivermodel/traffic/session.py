@@ -43,7 +43,6 @@ pure parts: ``site.JunctionSite`` (the static junction, read from the network on
 from __future__ import annotations
 
 import math
-import os
 import shutil
 import tempfile
 from pathlib import Path
@@ -156,7 +155,7 @@ class TrafficSession:
             "close() it before starting a new one",
         )
         # the wheel's SUMO, whatever SUMO_HOME was: its XML schemata match this libsumo
-        os.environ["SUMO_HOME"] = sumo.sumo_home()
+        sumo.use_wheel_sumo_home()
         cfg = self.config
         self._tmp = tempfile.mkdtemp(prefix="drivermodel_sumo_")
         out = Path(cfg.output_dir) if cfg.output_dir is not None else Path(self._tmp)

@@ -8,7 +8,10 @@ from __future__ import annotations
 
 import contextlib
 import io
+import os
 import sys
+from importlib.util import find_spec
+from pathlib import Path
 from typing import Any
 
 _owner: object | None = None  # what holds this process's libsumo simulation, if anything
@@ -31,10 +34,19 @@ def libsumo() -> Any:
 
 
 def sumo_home() -> str:
-    """SUMO_HOME of the eclipse-sumo wheel: its XML schemata match this libsumo."""
-    import sumo  # the eclipse-sumo wheel
+    """The eclipse-sumo wheel's folder (found, not imported): the SUMO_HOME whose XML schemata
+    match this libsumo."""
+    spec = find_spec("sumo")  # the eclipse-sumo wheel (a dependency)
+    if spec is None or not spec.origin:
+        raise RuntimeError("the eclipse-sumo package is not installed (pip install eclipse-sumo)")
+    return str(Path(spec.origin).parent)
 
-    return str(sumo.SUMO_HOME)
+
+def use_wheel_sumo_home() -> None:
+    """Set ``SUMO_HOME`` to the wheel's folder, whatever it was: a missing or stale one makes
+    SUMO warn "Environment variable SUMO_HOME is not set properly, disabling XML validation".
+    Called when :mod:`drivermodel.traffic` is imported, before sumolib or libsumo is."""
+    os.environ["SUMO_HOME"] = sumo_home()
 
 
 def active() -> object | None:

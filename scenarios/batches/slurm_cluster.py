@@ -1,4 +1,4 @@
-# examples/slurm_cluster.py: keep it running while batches use the cluster
+# scenarios/batches/slurm_cluster.py: keep it running while batches use the cluster
 from dask_jobqueue import SLURMCluster
 
 cluster = SLURMCluster(
