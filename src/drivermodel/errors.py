@@ -22,11 +22,32 @@ class InputError(Exception):
         super().__init__(self.one_line())
 
     def one_line(self) -> str:
-        value = repr(self.value)
-        if len(value) > 80:
-            value = value[:77] + "..."
-        field = self.field or "<file>"
-        return f"{self.file}: {field} = {value}: {self.accepted}"
+        """``file: field = value: accepted`` (``file: accepted`` for the file as a whole)."""
+        if not self.field:
+            line = f"{self.file}: {self.accepted}"
+        else:
+            value = repr(self.value)
+            if len(value) > 80:
+                value = value[:77] + "..."
+            line = f"{self.file}: {self.field} = {value}: {self.accepted}"
+        return " ".join(line.split())  # one line whatever the parts hold
+
+
+def did_you_mean(name: str, accepted: Any) -> str:
+    """``" (did you mean 'x'?)"`` for the accepted names closest to ``name``, else ``""``."""
+    import difflib
+
+    close = difflib.get_close_matches(str(name), [str(a) for a in accepted], n=3, cutoff=0.6)
+    if not close:
+        return ""
+    return " (did you mean " + " or ".join(repr(c) for c in close) + "?)"
+
+
+def unknown_field(name: str, accepted: Any, where: str = "") -> str:
+    """What to say about an unknown field: the closest accepted names, then all of them."""
+    names = sorted(str(a) for a in accepted)
+    head = f"not a field of {where}" if where else "not a known field"
+    return f"{head}{did_you_mean(name, names)}; accepted: {', '.join(names)}"
 
 
 class RunFailed(Exception):
@@ -82,13 +103,77 @@ def from_validation_error(
     """
     first = err.errors(include_url=False)[0]
     loc = tuple(p for p in first["loc"] if not str(p).startswith("function-"))
-    field = prefix + _dotted(loc)
+    if not loc and first["type"] == "value_error" and fields is not None:
+        # a model-level check ("preset 'x': expected ..."): name the field its message starts
+        # with, and show that field's value rather than the whole table
+        words = str(first["msg"]).replace("Value error, ", "").split()
+        head = words[0].strip(":") if words else ""
+        if head in fields:
+            loc = (head,)
+            raw = first.get("input")
+            if isinstance(raw, dict):
+                first = {**first, "input": raw.get(head)}
+    field = (prefix + _dotted(loc)).rstrip(".")
     if first["type"] == "missing":
         return InputError(file, field, "<missing>", _accepted(first))
     if first["type"] == "extra_forbidden":
         if fields is not None:
-            accepted = f"not a known field (accepted: {', '.join(fields)})"
+            accepted = unknown_field(str(loc[-1]), fields)
         else:
-            accepted = f"not a field of {prefix + _dotted(loc[:-1]) or 'the top level'}"
+            where = prefix + _dotted(loc[:-1]) or "the top level"
+            known = _known_fields(err, loc)
+            if known:
+                accepted = unknown_field(str(loc[-1]), known, where)
+            else:
+                accepted = f"not a field of {where}"
         return InputError(file, field, first.get("input"), accepted)
     return InputError(file, field, first.get("input"), _accepted(first))
+
+
+#: pydantic model classes, registered by the modules that validate with them, to list the
+#: accepted fields of a table with an unknown field (see :func:`register_models`)
+_MODELS: list[Any] = []
+
+
+def register_models(root: Any) -> None:
+    """Let unknown-field messages of ``root`` (a pydantic model) list the accepted fields."""
+    _MODELS.append(root)
+
+
+def _known_fields(err: Any, loc: tuple[Any, ...]) -> list[str] | None:
+    """The fields of the table at ``loc[:-1]`` of the model ``err`` was raised for."""
+    root = next((m for m in _MODELS if getattr(m, "__name__", "") == err.title), None)
+    if root is None:
+        return None
+    import typing
+
+    model, skip = root, False
+    for part in loc[:-1]:
+        if isinstance(part, int):
+            continue
+        if skip:  # the key of a dict[str, Model] table, e.g. the "car" of demand.vtypes.car
+            skip = False
+            continue
+        info = getattr(model, "model_fields", {}).get(part)
+        if info is None:
+            return None
+        ann = info.annotation
+        model = _model_of(ann)
+        if model is None:
+            return None
+        skip = typing.get_origin(ann) is dict
+    return list(getattr(model, "model_fields", {})) or None
+
+
+def _model_of(annotation: Any) -> Any:
+    """The pydantic model inside an annotation (``X``, ``X | None``, ``tuple[X, ...]``,
+    ``dict[str, X]``), or None."""
+    import typing
+
+    if hasattr(annotation, "model_fields"):
+        return annotation
+    for arg in typing.get_args(annotation):
+        m = _model_of(arg)
+        if m is not None:
+            return m
+    return None

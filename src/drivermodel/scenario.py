@@ -5,6 +5,14 @@ duration and seed, the driver (chosen by name from a registry) and the output op
 TOML file; every relative path in it is taken relative to the file. Nothing past this module
 sees a raw dict. A bad file raises :class:`drivermodel.errors.InputError`, whose message is one
 line naming the file, the field, the value and what is accepted.
+
+Every number is finite and, for a float, of magnitude below ``MAX_MAGNITUDE`` wherever it is
+(driver parameters included); each field has its physical range besides (a vehicle is at
+most 30 m long, a run at most an hour). Together the ranges bound every loop of a run in
+step counts: at most ``MAX_TRAFFIC_STEPS`` traffic steps from the start to the end of the run
+and ``MAX_SUBSTEPS`` body steps per traffic step. Names are short and of a safe character
+set (they become folder names). A file a scenario names (a network, a phenotype file) counts
+by its content in the run id: editing it changes the id, so a stale result is never reused.
 """
 
 from __future__ import annotations
@@ -13,13 +21,22 @@ import copy
 import hashlib
 import json
 import math
-import tomllib
+import re
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    StrictBool,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
-from drivermodel.errors import InputError, from_validation_error
+from drivermodel.errors import InputError, from_validation_error, register_models
+from drivermodel.io import file_digest, read_toml
 
 #: the shipped network variants, each a folder under ``sumo_net/``
 NETWORK_VARIANTS = ("allway_stop", "twoway_stop", "priority")
@@ -27,6 +44,19 @@ NET_FILE_NAME = "intersection.net.xml"
 
 #: relative tolerance when checking that one rate is an integer multiple of another
 _RATE_RTOL = 1e-9
+#: every float anywhere in a scenario is finite and of magnitude below this
+MAX_MAGNITUDE = 1e9
+#: [steps] at most this many traffic steps from t = 0 to the end of a run (insert_time +
+#: duration, at the traffic step): 1 h at 2 ms
+MAX_TRAFFIC_STEPS = 2_000_000
+#: at most this many body steps per traffic step (traffic_step / body_step)
+MAX_SUBSTEPS = 10_000
+#: [veh/h] a flow's rate (times demand.scale) is 0 or within these: below, SUMO's exponential
+#: headways overflow; above, one a second, beyond any approach's saturation flow (~1900 veh/h)
+MIN_FLOW, MAX_FLOW = 0.01, 3600.0
+#: names (of scenarios and batches) become folder names: this character set, this length
+NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,99}")
+NAME_RULE = "1-100 characters of A-Z a-z 0-9 _ . + -, not starting with . _ + or -"
 
 
 class _Model(BaseModel):
@@ -38,27 +68,42 @@ class NetworkSpec(_Model):
     #: explicit network file; overrides ``variant`` (relative to the scenario file)
     net_file: Path | None = None
 
+    @field_validator("net_file")
+    @classmethod
+    def _path_ok(cls, v: Path | None) -> Path | None:
+        if v is not None and ("\x00" in str(v) or not str(v).strip() or str(v) == "."):
+            raise ValueError("a path to a SUMO .net.xml file")
+        return v
+
 
 class VType(_Model):
-    accel: float = Field(2.6, gt=0)  # [m/s^2] maximum acceleration
-    decel: float = Field(4.5, gt=0)  # [m/s^2] comfortable deceleration
-    emergency_decel: float = Field(9.0, gt=0)  # [m/s^2] physical maximum deceleration
-    length: float = Field(4.6, gt=0)  # [m]
-    width: float = Field(1.8, gt=0)  # [m]
-    min_gap: float = Field(2.5, ge=0)  # [m] standstill gap to the leader
-    max_speed: float = Field(13.9, gt=0)  # [m/s]
+    accel: float = Field(2.6, gt=0, le=20)  # [m/s^2] maximum acceleration
+    decel: float = Field(4.5, gt=0, le=20)  # [m/s^2] comfortable deceleration
+    emergency_decel: float = Field(9.0, gt=0, le=20)  # [m/s^2] physical maximum deceleration
+    length: float = Field(4.6, gt=0, le=30)  # [m] (a car ~4.6, an articulated truck ~18)
+    width: float = Field(1.8, gt=0, le=5)  # [m]
+    min_gap: float = Field(2.5, ge=0, le=50)  # [m] standstill gap to the leader
+    max_speed: float = Field(13.9, gt=0, le=70)  # [m/s]
     sigma: float = Field(0.5, ge=0, le=1)  # [-] Krauss driver imperfection
-    tau: float = Field(1.0, gt=0)  # [s] desired time headway
-    speed_factor: float = Field(1.0, gt=0)  # [-] multiplier on the lane speed limit
+    tau: float = Field(1.0, gt=0, le=10)  # [s] desired time headway
+    speed_factor: float = Field(1.0, gt=0, le=5)  # [-] multiplier on the lane speed limit
+
+    @model_validator(mode="after")
+    def _decel_ok(self) -> VType:
+        if self.decel > self.emergency_decel:
+            raise ValueError(
+                f"decel = {self.decel}: at most emergency_decel = {self.emergency_decel}"
+            )
+        return self
 
 
 class Flow(_Model):
     approach: str  # edge id the flow enters the junction from, e.g. "N2C"
     movement: Literal["left", "through", "right"]
-    veh_per_hour: float = Field(ge=0)  # [veh/h] mean rate of Poisson arrivals
+    veh_per_hour: float = Field(ge=0, le=MAX_FLOW)  # [veh/h] mean rate of Poisson arrivals
     vtype: str = "car"
-    begin: float = Field(0.0, ge=0)  # [s]
-    end: float | None = Field(None, gt=0)  # [s]; None: the whole run
+    begin: float = Field(0.0, ge=0, le=86400)  # [s]
+    end: float | None = Field(None, gt=0, le=86400)  # [s]; None: the whole run
 
 
 class Trial(_Model):
@@ -67,9 +112,9 @@ class Trial(_Model):
 
     approach: str = "E2C"  # edge id
     movement: Literal["left", "through", "right"] = "through"
-    time: float = Field(0.0, ge=0)  # [s] when it appears
-    tta: float = Field(gt=0)  # [s] its time-to-arrival at the conflict zone then
-    distance: float = Field(gt=0)  # [m] its distance to the conflict zone then
+    time: float = Field(0.0, ge=0, le=3600)  # [s] when it appears
+    tta: float = Field(gt=0, le=3600)  # [s] its time-to-arrival at the conflict zone then
+    distance: float = Field(gt=0, le=10000)  # [m] its distance to the conflict zone then
     vtype: str = "car"
 
 
@@ -82,13 +127,13 @@ class Vehicle(_Model):
     distance: float = Field(50.0, ge=0, le=10000)  # [m] its front before its stop line then
     speed: float = Field(0.0, ge=0, le=70)  # [m/s] its speed then
     vtype: str = "car"
-    violator: bool = False  # ignores the stop and the right of way
+    violator: StrictBool = False  # ignores the stop and the right of way
 
 
 class Demand(_Model):
-    scale: float = Field(1.0, ge=0)  # [-] multiplies every flow's rate
+    scale: float = Field(1.0, ge=0, le=100)  # [-] multiplies every flow's rate
     violator_probability: float = Field(0.0, ge=0, le=1)  # [-] share of foes that roll the stop
-    allway_stop_wait: float = Field(1.0, gt=0)  # [s] SUMO jmAllwayStopWait
+    allway_stop_wait: float = Field(1.0, gt=0, le=60)  # [s] SUMO jmAllwayStopWait
     flows: tuple[Flow, ...] = ()
     vtypes: dict[str, VType] = Field(default_factory=lambda: {"car": VType()})
     trial: Trial | None = None  # one scripted car (the gap-acceptance experiment)
@@ -98,7 +143,7 @@ class Demand(_Model):
 class Ego(_Model):
     approach: str = "S2C"  # edge id the ego arrives on
     turn: Literal["left", "through", "right"] = "left"
-    insert_time: float = Field(0.0, ge=0)  # [s] when the ego appears
+    insert_time: float = Field(0.0, ge=0, le=3600)  # [s] when the ego appears
     #: [m] the ego appears this far before its stop line and drives up to it, behind any
     #: queue (0: it appears stopped at the line, as in the gap-acceptance experiment)
     approach_distance: float = Field(0.0, ge=0, le=1000)
@@ -106,9 +151,9 @@ class Ego(_Model):
 
 
 class Rates(_Model):
-    traffic_step: float = Field(0.05, gt=0)  # [s] SUMO step
-    control_step: float = Field(0.01, gt=0)  # [s] decision + controller step
-    body_step: float = Field(0.001, gt=0)  # [s] muscles + multibody + vehicle step
+    traffic_step: float = Field(0.05, ge=0.001, le=1.0)  # [s] SUMO step
+    control_step: float = Field(0.01, ge=1e-4, le=1.0)  # [s] decision + controller step
+    body_step: float = Field(0.001, ge=1e-5, le=1.0)  # [s] muscles + multibody + vehicle step
 
     def substeps(self) -> tuple[int, int]:
         """(control steps per traffic step, body steps per control step)."""
@@ -119,10 +164,10 @@ class Rates(_Model):
 
 
 class Run(_Model):
-    duration: float = Field(60.0, gt=0)  # [s] of simulated time at most
+    duration: float = Field(60.0, gt=0, le=3600)  # [s] of simulated time at most
     seed: int = Field(0, ge=0, lt=2**31)
     #: [s] keep simulating this long after the ego has left the junction
-    after_exit: float = Field(2.0, ge=0)
+    after_exit: float = Field(2.0, ge=0, le=600)
 
 
 class DriverSpec(_Model):
@@ -133,8 +178,8 @@ class DriverSpec(_Model):
 
 class Output(_Model):
     record: Literal["traffic", "control"] = "traffic"  # sample the trace every traffic/control step
-    fcd: bool = False  # write SUMO's floating-car data
-    ssm: bool = True  # run SUMO's SSM device on the ego
+    fcd: StrictBool = False  # write SUMO's floating-car data
+    ssm: StrictBool = True  # run SUMO's SSM device on the ego
 
 
 class Scenario(_Model):
@@ -154,8 +199,8 @@ class Scenario(_Model):
     @field_validator("name")
     @classmethod
     def _name_ok(cls, v: str) -> str:
-        if not v or any(c in v for c in "/\\"):
-            raise ValueError("a non-empty name without path separators")
+        if not NAME_RE.fullmatch(v):
+            raise ValueError(NAME_RULE)
         return v
 
     # --- derived ------------------------------------------------------------------------
@@ -176,14 +221,32 @@ class Scenario(_Model):
         """The resolved scenario as canonical TOML (loadable again with :func:`load_scenario`)."""
         return _dump_toml(self.to_dict())
 
+    def referenced_files(self) -> dict[str, Path]:
+        """The files this scenario's result depends on, by dotted field (the network, a
+        phenotype file)."""
+        files = {"network.net_file": self.net_file}
+        phen = self.driver.params.get("phenotype")
+        if isinstance(phen, str) and _is_path(phen):
+            files["driver.params.phenotype"] = Path(phen)
+        return files
+
     def run_id(self) -> str:
-        """A short id derived from the resolved scenario and its seed."""
+        """A short id derived from the resolved scenario, its seed and the contents of the
+        files it names (so editing a phenotype file or the network changes the id)."""
         data = self.to_dict()
-        # the network is identified by its content, not by where the checkout lives
-        data["network"]["net_file"] = hashlib.sha256(self.net_file.read_bytes()).hexdigest()
+        # referenced files are identified by their content, not by where the checkout lives
+        for dotted, path in self.referenced_files().items():
+            node = data
+            *head, last = dotted.split(".")
+            for part in head:
+                node = node[part]
+            node[last] = file_digest(path)
         blob = json.dumps(data, sort_keys=True, separators=(",", ":"))
         digest = hashlib.sha256(blob.encode()).hexdigest()[:12]
         return f"{self.name}-s{self.run.seed}-{digest}"
+
+
+register_models(Scenario)
 
 
 # --------------------------------------------------------------------------------------
@@ -221,11 +284,50 @@ def apply_overrides(data: dict[str, Any], overrides: dict[str, Any] | None) -> d
     return data
 
 
+def _is_path(value: str) -> bool:
+    """A phenotype given as a file (``x.toml``, ``dir/x``), not a built-in name."""
+    return value.endswith(".toml") or "/" in value or "\\" in value
+
+
+def check_numbers(data: Any, file: str | Path | None, where: str = "") -> None:
+    """Every float in ``data`` (nested tables and arrays) finite and below MAX_MAGNITUDE."""
+    if isinstance(data, dict):
+        for k, v in data.items():
+            check_numbers(v, file, f"{where}.{k}" if where else str(k))
+    elif isinstance(data, list | tuple):
+        for i, v in enumerate(data):
+            check_numbers(v, file, f"{where}[{i}]")
+    elif isinstance(data, float) and not (math.isfinite(data) and abs(data) < MAX_MAGNITUDE):
+        raise InputError(file, where, data, f"a finite number of magnitude below {MAX_MAGNITUDE:g}")
+
+
+def _resolve_phenotype(data: dict[str, Any], source: Path | None) -> dict[str, Any]:
+    """A phenotype file path in ``[driver.params]`` taken relative to the scenario file."""
+    params = (data.get("driver") or {}).get("params") if isinstance(data.get("driver"), dict) else None
+    if not isinstance(params, dict):
+        return data
+    phen = params.get("phenotype")
+    if not isinstance(phen, str) or not _is_path(phen) or "\x00" in phen:
+        return data
+    path = _resolve(Path(phen), source)
+    try:
+        from drivermodel.io import check_regular_file
+
+        check_regular_file(path, "phenotype file")
+    except InputError as err:
+        raise InputError(source, "driver.params.phenotype", phen, err.accepted) from None
+    data = copy.deepcopy(data)
+    data["driver"]["params"]["phenotype"] = str(path.resolve())
+    return data
+
+
 def scenario_from_dict(
     data: dict[str, Any], source: Path | None = None, overrides: dict[str, Any] | None = None
 ) -> Scenario:
     """Validate plain data (as read from TOML) into a :class:`Scenario`."""
     data = apply_overrides(data, overrides)
+    check_numbers(data, source)
+    data = _resolve_phenotype(data, source)
     try:
         scenario = Scenario.model_validate({**data, "source": source})
     except ValidationError as err:
@@ -237,15 +339,7 @@ def scenario_from_dict(
 def load_scenario(path: str | Path, overrides: dict[str, Any] | None = None) -> Scenario:
     """Read and validate a scenario file. Raises :class:`InputError` on any bad input."""
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as err:
-        accepted = f"a readable scenario file ({err.strerror})"
-        raise InputError(path, "", str(path), accepted) from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(path, "", "<file>", f"valid TOML ({err})") from None
+    data = read_toml(path, "scenario file")
     return scenario_from_dict(data, source=path, overrides=overrides)
 
 
@@ -269,16 +363,41 @@ def _check_semantics(s: Scenario, file: Path | None) -> None:
     if s.run.duration < r.traffic_step:
         accepted = f">= rates.traffic_step = {r.traffic_step}"
         raise InputError(file, "run.duration", s.run.duration, accepted)
+    n_traffic = (s.ego.insert_time + s.run.duration + s.run.after_exit) / r.traffic_step
+    if n_traffic > MAX_TRAFFIC_STEPS:
+        raise InputError(
+            file,
+            "rates.traffic_step",
+            r.traffic_step,
+            f"at most {MAX_TRAFFIC_STEPS} traffic steps per run (ego.insert_time + run.duration "
+            f"+ run.after_exit = {s.ego.insert_time + s.run.duration + s.run.after_exit:g} s "
+            f"needs {n_traffic:.0f}): a longer step or a shorter run",
+        )
+    n_sub = r.traffic_step / r.body_step
+    if n_sub > MAX_SUBSTEPS:
+        accepted = f"at most {MAX_SUBSTEPS} body steps per traffic step (this gives {n_sub:.0f})"
+        raise InputError(file, "rates.body_step", r.body_step, accepted)
+    for i, f in enumerate(s.demand.flows):
+        rate = f.veh_per_hour * s.demand.scale
+        if 0 < rate < MIN_FLOW or rate > MAX_FLOW:
+            raise InputError(
+                file,
+                f"demand.flows[{i}].veh_per_hour",
+                f.veh_per_hour,
+                f"0 or {MIN_FLOW:g}..{MAX_FLOW:g} veh/h times demand.scale = {s.demand.scale:g} "
+                f"(this gives {rate:g} veh/h)",
+            )
 
-    # network and edges
+    # network and edges: a SUMO network (checked safely), then the edges named
     net = s.net_file
+    field = "network.net_file" if s.network.net_file is not None else "network.variant"
     if not net.is_file():
-        field = "network.net_file" if s.network.net_file is not None else "network.variant"
         value = str(s.network.net_file) if s.network.net_file is not None else s.network.variant
         raise InputError(file, field, value, f"an existing SUMO network (looked for {net})")
-    from drivermodel.traffic.config import exit_edge, net_edges
+    from drivermodel.traffic.config import exit_edge
+    from drivermodel.traffic.netcheck import check_network
 
-    edges = net_edges(net)
+    edges = set(check_network(net, file, field).edges)
     accepted = ", ".join(sorted(e for e in edges if not e.startswith(":")))
     if s.ego.approach not in edges:
         raise InputError(file, "ego.approach", s.ego.approach, f"an edge of {net.name}: {accepted}")

@@ -1,0 +1,133 @@
+"""Reading input files safely: regular files only, bounded size, strict UTF-8, TOML depth.
+
+Every input file a user names (a scenario, a base scenario, a batch file, a phenotype file,
+fit data, a network) is read through here, so that whatever it holds the outcome is one
+:class:`~drivermodel.errors.InputError` line: a FIFO or a device is refused before it is opened
+(it would block), a huge file before it is read, a file that is not UTF-8 with the byte offset,
+TOML nested so deeply that the parser would recurse without end with its depth.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import stat
+import tomllib
+from pathlib import Path
+from typing import Any
+
+from drivermodel.errors import InputError
+
+#: [bytes] the largest text input file read (a scenario is ~3 kB, the fit data ~50 kB)
+MAX_TEXT_BYTES = 64 * 2**20
+#: deepest nesting of arrays and inline tables accepted in a TOML file (the shipped ones: 3)
+MAX_TOML_DEPTH = 64
+
+
+def check_regular_file(path: str | Path, what: str, field: str = "", value: Any = None) -> Path:
+    """``path`` if it is an existing regular file (a symlink to one is fine), else an
+    :class:`InputError` naming ``what`` it should be. Never opens the file."""
+    path = Path(path)
+    shown = str(path) if value is None else value
+    try:
+        st = os.stat(path)
+    except OSError as err:
+        raise InputError(path, field, shown, f"a readable {what} ({err.strerror})") from None
+    if not stat.S_ISREG(st.st_mode):
+        kind = "a folder" if stat.S_ISDIR(st.st_mode) else "not a regular file"
+        raise InputError(path, field, shown, f"a regular {what} file (this is {kind})")
+    if st.st_size > MAX_TEXT_BYTES:
+        raise InputError(
+            path, field, shown, f"a {what} of at most {MAX_TEXT_BYTES >> 20} MB ({st.st_size} B)"
+        )
+    return path
+
+
+def read_bytes(path: str | Path, what: str, field: str = "", value: Any = None) -> bytes:
+    """The bytes of a regular input file (see :func:`check_regular_file`)."""
+    path = check_regular_file(path, what, field, value)
+    try:
+        # O_NONBLOCK: were it swapped for a FIFO after the check, open would not block
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as f:
+            data = f.read(MAX_TEXT_BYTES + 1)
+    except OSError as err:
+        shown = str(path) if value is None else value
+        raise InputError(path, field, shown, f"a readable {what} ({err.strerror})") from None
+    if len(data) > MAX_TEXT_BYTES:
+        raise InputError(path, field, str(path), f"a {what} of at most {MAX_TEXT_BYTES >> 20} MB")
+    return data
+
+
+def read_text(path: str | Path, what: str, field: str = "", value: Any = None) -> str:
+    """The text of a regular input file, which must be UTF-8 (a BOM is accepted)."""
+    data = read_bytes(path, what, field, value)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as err:
+        raise InputError(
+            path,
+            field,
+            data[err.start : err.start + 1],
+            f"a UTF-8 text file (byte {err.start} is not UTF-8; save the file as UTF-8)",
+        ) from None
+
+
+def _depth(text: str) -> int:
+    """The deepest nesting of ``[``/``{`` outside strings and comments (an upper bound on the
+    parser's recursion; table headers ``[a.b]`` count 1)."""
+    depth = best = 0
+    quote = ""
+    i, n = 0, len(text)
+    while i < n:
+        ch = text[i]
+        if quote:
+            if ch == "\\" and quote == '"':
+                i += 2
+                continue
+            if text.startswith(quote, i):
+                i += len(quote)
+                quote = ""
+                continue
+        elif ch == "#":
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+            continue
+        elif text.startswith('"""', i) or text.startswith("'''", i):
+            quote = text[i : i + 3]
+            i += 3
+            continue
+        elif ch in "\"'":
+            quote = ch
+        elif ch in "[{":
+            depth += 1
+            best = max(best, depth)
+        elif ch in "]}":
+            depth = max(0, depth - 1)
+        i += 1
+    return best
+
+
+def parse_toml(text: str, path: str | Path | None, what: str) -> dict[str, Any]:
+    """Parse TOML text; any problem is one :class:`InputError` line."""
+    depth = _depth(text)
+    if depth > MAX_TOML_DEPTH:
+        raise InputError(
+            path, "", f"nested {depth} deep", f"a {what} nested at most {MAX_TOML_DEPTH} deep"
+        )
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise InputError(path, "", None, f"a {what} in valid TOML ({err})") from None
+    except RecursionError:
+        raise InputError(path, "", None, f"a {what} nested less deeply") from None
+
+
+def read_toml(path: str | Path, what: str, field: str = "", value: Any = None) -> dict[str, Any]:
+    """Read and parse a TOML input file (regular, UTF-8, not nested absurdly deep)."""
+    return parse_toml(read_text(path, what, field, value), path, what)
+
+
+def file_digest(path: str | Path) -> str:
+    """The SHA-256 of a file's content (for run ids: a result depends on contents, not names)."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
