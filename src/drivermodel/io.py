@@ -13,6 +13,7 @@ import hashlib
 import os
 import stat
 import tomllib
+import uuid
 from pathlib import Path
 from typing import Any
 
@@ -131,3 +132,45 @@ def read_toml(path: str | Path, what: str, field: str = "", value: Any = None) -
 def file_digest(path: str | Path) -> str:
     """The SHA-256 of a file's content (for run ids: a result depends on contents, not names)."""
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def atomic_write_bytes(path: str | Path, data: bytes) -> None:
+    """Write ``path`` completely or not at all: into a temporary file beside it, then renamed
+    over it (a reader, or a crash, sees the old file or the new one, never half of one)."""
+    path = Path(path)
+    tmp = path.parent / f".{path.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def atomic_write_text(path: str | Path, text: str) -> None:
+    """:func:`atomic_write_bytes` of UTF-8 text."""
+    atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def writable_folder(path: str | Path, option: str = "--out") -> Path:
+    """``path`` as an output folder (created if missing), or an :class:`InputError` on
+    ``option`` saying why it cannot be one (a file, not writable, a read-only file system)."""
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise InputError(None, option, str(path), "a folder (this is a file)")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise InputError(None, option, str(path), f"a folder that can be made ({err.strerror})")
+    if not os.access(path, os.W_OK | os.X_OK):
+        raise InputError(None, option, str(path), "a writable folder")
+    probe = path / f".write-probe-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+    try:
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as err:
+        raise InputError(None, option, str(path), f"a writable folder ({err.strerror})") from None
+    return path

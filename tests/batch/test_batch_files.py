@@ -115,7 +115,7 @@ BAD = [
         "no run.seed",
     ),
     ("[batch]\nscenario = 'BASE'\n[grid]\n'demand.scale' = [1.0, 1.0]\n", "grid", "appears twice"),
-    ("[batch\nscenario = 'BASE'\n", "<file>", "valid TOML"),
+    ("[batch\nscenario = 'BASE'\n", "a batch file in valid TOML", "line 1"),
 ]
 
 

@@ -11,6 +11,12 @@ Every run is submitted as one task. A run that fails inside records status "fail
 run whose worker dies is re-queued by the scheduler on another worker up to
 ``allowed_failures`` times, then recorded as failed by the client. None of them stops the
 batch.
+
+One batch writes a folder at a time: :func:`run_batch` holds the folder's lock
+(:func:`drivermodel.batch.store.batch_lock`) from before its first write to after its summary,
+and a second batch on the same folder is refused (exit 2) rather than running runs twice or
+deleting the first's temporary folders. Nothing is written before the output folder, the
+lock and (with ``scheduler``) the scheduler's address have been checked.
 """
 
 from __future__ import annotations
@@ -18,7 +24,7 @@ from __future__ import annotations
 import json
 import logging
 import os
-import shutil
+import socket
 import time
 import traceback
 from collections.abc import Callable
@@ -31,12 +37,15 @@ from distributed.diagnostics.plugin import WorkerPlugin
 from drivermodel.batch.spec import Batch
 from drivermodel.batch.store import (
     FINISHED,
+    batch_lock,
     clean_stale,
     ensure_metrics,
     run_status,
     write_failed_run,
     write_summary,
 )
+from drivermodel.errors import InputError
+from drivermodel.io import atomic_write_bytes, atomic_write_text, read_bytes, writable_folder
 from drivermodel.scenario import Scenario
 
 RunFn = Callable[[Scenario, Path], Any]  # (scenario, runs_dir) -> RunResult-like
@@ -123,6 +132,26 @@ class WarmUp(WorkerPlugin):
         warm_up()
 
 
+def check_scheduler(address: str, timeout: float = 5.0) -> None:
+    """An :class:`InputError` on ``--scheduler`` unless a TCP connection to it opens."""
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(address if "://" in address else f"tcp://{address}")
+        host, port = parts.hostname, parts.port
+    except ValueError:
+        host, port = None, None
+    if parts.scheme not in ("tcp", "tls") or not host or not port:
+        raise InputError(None, "--scheduler", address, "a Dask scheduler address tcp://host:port")
+    try:
+        socket.create_connection((host, port), timeout=timeout).close()
+    except OSError as err:
+        why = err.strerror or type(err).__name__
+        raise InputError(
+            None, "--scheduler", address, f"a running Dask scheduler (cannot connect: {why})"
+        ) from None
+
+
 def plan_entries(batch: Batch) -> list[dict[str, Any]]:
     return [{"run_id": r.run_id, "labels": r.labels, "overrides": r.overrides} for r in batch.runs]
 
@@ -146,12 +175,44 @@ def run_batch(
     """
     t_start = time.perf_counter()
     out = Path(out)
+    if scheduler is not None:
+        check_scheduler(scheduler)
+    batch_text = read_bytes(batch.file, "batch file")
+    existed = out.exists()
+    writable_folder(out)
+    try:
+        lock = batch_lock(out)
+    except InputError:
+        if not existed:
+            out.rmdir()
+        raise
+    try:
+        return _run_locked(
+            batch, out, t_start, batch_text, workers, scheduler, retry_failed, progress,
+            allowed_failures, run_fn,
+        )  # fmt: skip
+    finally:
+        lock.release()
+
+
+def _run_locked(
+    batch: Batch,
+    out: Path,
+    t_start: float,
+    batch_text: bytes,
+    workers: int | None,
+    scheduler: str | None,
+    retry_failed: bool,
+    progress: bool,
+    allowed_failures: int,
+    run_fn: RunFn | None,
+) -> BatchResult:
     runs_dir = out / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
     clean_stale(runs_dir)
-    shutil.copyfile(batch.file, out / "batch.toml")
+    atomic_write_bytes(out / "batch.toml", batch_text)
     plan = plan_entries(batch)
-    (out / "plan.json").write_text(json.dumps(plan, indent=1, default=str))
+    atomic_write_text(out / "plan.json", json.dumps(plan, indent=1, default=str))
 
     todo, skipped = [], []
     for spec in batch.runs:

@@ -6,16 +6,21 @@ Layout of a batch's output folder::
     <out>/plan.json           run id -> labels and overrides, in batch order
     <out>/runs/<run_id>/      one run folder each (see :mod:`drivermodel.sim.run`)
     <out>/summary.parquet     one row per run of the batch (and summary.csv)
+    <out>/.batch.lock         held by the one batch writing the folder (see ``batch_lock``)
 
 A run folder is written in a temporary folder beside its final place and renamed into place
 (``os.replace``), so it is either complete or absent; a folder whose ``summary.json`` says
 "ok" or "collision" is finished and never recomputed, "failed" is recomputed on request.
+The batch-level files (``summary.parquet``, ``summary.csv``, ``plan.json``, ``batch.toml``)
+are written the same way: into a temporary file, renamed over the old one.
 """
 
 from __future__ import annotations
 
+import io
 import json
 import os
+import re
 import shutil
 import uuid
 from pathlib import Path
@@ -23,6 +28,8 @@ from typing import Any
 
 import pandas as pd
 
+from drivermodel.errors import InputError
+from drivermodel.io import atomic_write_bytes
 from drivermodel.scenario import Scenario
 from drivermodel.sim.run import publish_run_folder
 
@@ -38,16 +45,65 @@ def run_status(runs_dir: Path, run_id: str) -> str | None:
         return None
 
 
+LOCK_NAME = ".batch.lock"
+
+
+def batch_lock(out: Path) -> Any:
+    """The lock of a batch folder, held: one writer per folder. A second batch on the same
+    folder is refused with an :class:`InputError` (exit 2) while the first runs. The lock is
+    an OS file lock (``filelock``): it goes with the process that holds it, however it ends."""
+    from filelock import FileLock, Timeout
+
+    lock = FileLock(str(out / LOCK_NAME), timeout=0)
+    try:
+        lock.acquire()
+    except Timeout:
+        raise InputError(
+            None,
+            "--out",
+            str(out),
+            "a batch folder no other batch is writing (another drivermodel batch holds "
+            f"{out / LOCK_NAME}: wait for it to finish, or give another --out)",
+        ) from None
+    return lock
+
+
+#: the pid in a temporary run folder's name: ``.<run_id>.tmp-<pid>`` or ``...tmp-<pid>-<hex>``
+_TMP_PID = re.compile(r"\.tmp-(\d+)(?:-[0-9a-f]+)?$")
+
+
+def _pid_alive(pid: int) -> bool:
+    if pid == os.getpid():
+        return False  # ours: from an earlier call in this process, finished or failed
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
 def clean_stale(runs_dir: Path) -> list[str]:
     """Remove temporary folders left by an interrupted batch (hidden ``.*tmp-*``/``.*old-*``).
 
-    Only safe while no other batch writes into the same store.
+    Called under the batch lock, so no other batch writes here; a temporary folder whose
+    name carries the pid of a process still alive on this machine (a worker of an earlier,
+    killed batch finishing its run) is kept, and so is one in an unknown format.
     """
-    removed = []
+    removed: list[str] = []
     if not runs_dir.is_dir():
         return removed
     for p in runs_dir.iterdir():
-        if p.name.startswith(".") and (".tmp-" in p.name or ".old-" in p.name):
+        if not p.name.startswith("."):
+            continue
+        if ".old-" in p.name:  # set aside by publish_run_folder, already replaced
+            shutil.rmtree(p, ignore_errors=True)
+            removed.append(p.name)
+        elif ".tmp-" in p.name:
+            m = _TMP_PID.search(p.name)
+            if m is None or _pid_alive(int(m.group(1))):
+                continue
             shutil.rmtree(p, ignore_errors=True)
             removed.append(p.name)
     return removed
@@ -71,7 +127,7 @@ def write_failed_run(
         "message": message.splitlines()[0][:500] if message else "failed",
     }
     runs_dir.mkdir(parents=True, exist_ok=True)
-    work = runs_dir / f".{run_id}.tmp-{uuid.uuid4().hex[:8]}"
+    work = runs_dir / f".{run_id}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
     work.mkdir()
     (work / "scenario.toml").write_text(scenario.to_toml())
     (work / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True))
@@ -153,8 +209,42 @@ def summary_table(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
 
 
 def write_summary(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
-    """Write ``summary.parquet`` and ``summary.csv`` of a batch; returns the table."""
+    """Write ``summary.parquet`` and ``summary.csv`` of a batch, each atomically (a full disk
+    or a kill leaves the old file, never a truncated one); returns the table."""
     df = summary_table(out, plan)
-    df.to_parquet(out / "summary.parquet", index=False)
-    df.to_csv(out / "summary.csv", index=False)
+    buf = io.BytesIO()
+    df.to_parquet(buf, index=False)
+    atomic_write_bytes(out / "summary.parquet", buf.getvalue())
+    atomic_write_bytes(out / "summary.csv", df.to_csv(index=False).encode("utf-8"))
     return df
+
+
+def read_plan(out: Path) -> list[dict[str, Any]]:
+    """The plan of a batch folder (``plan.json``), or an :class:`InputError` if it is damaged."""
+    path = out / "plan.json"
+    try:
+        plan = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as err:
+        why = err.strerror if isinstance(err, OSError) else "not valid JSON"
+        raise InputError(
+            path, "", None, f"the plan of a batch folder, written by drivermodel batch ({why})"
+        ) from None
+    ok = isinstance(plan, list) and all(
+        isinstance(e, dict) and isinstance(e.get("run_id"), str) and isinstance(e.get("labels", {}), dict)
+        for e in plan
+    )
+    if not ok:
+        raise InputError(path, "", None, "a list of {run_id, labels, overrides} entries")
+    for e in plan:
+        e.setdefault("labels", {})
+    return plan
+
+
+def rebuild_summary(out: Path) -> pd.DataFrame:
+    """Rebuild ``summary.parquet`` and ``summary.csv`` from ``plan.json`` and the run folders
+    (``drivermodel report --rebuild``), under the batch lock."""
+    lock = batch_lock(out)
+    try:
+        return write_summary(out, read_plan(out))
+    finally:
+        lock.release()
