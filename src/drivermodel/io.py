@@ -164,7 +164,9 @@ def writable_folder(path: str | Path, option: str = "--out") -> Path:
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as err:
-        raise InputError(None, option, str(path), f"a folder that can be made ({err.strerror})")
+        raise InputError(
+            None, option, str(path), f"a folder that can be made ({err.strerror})"
+        ) from None
     if not os.access(path, os.W_OK | os.X_OK):
         raise InputError(None, option, str(path), "a writable folder")
     probe = path / f".write-probe-{os.getpid()}-{uuid.uuid4().hex[:8]}"

@@ -303,7 +303,9 @@ def check_numbers(data: Any, file: str | Path | None, where: str = "") -> None:
 
 def _resolve_phenotype(data: dict[str, Any], source: Path | None) -> dict[str, Any]:
     """A phenotype file path in ``[driver.params]`` taken relative to the scenario file."""
-    params = (data.get("driver") or {}).get("params") if isinstance(data.get("driver"), dict) else None
+    params = (
+        (data.get("driver") or {}).get("params") if isinstance(data.get("driver"), dict) else None
+    )
     if not isinstance(params, dict):
         return data
     phen = params.get("phenotype")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -58,11 +59,22 @@ def test_finished_runs_are_not_run_again(tmp_path):
 
 
 def test_stale_temporaries_are_removed(tmp_path):
-    (tmp_path / ".abc.tmp-123").mkdir()
+    import subprocess
+    import sys
+
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()  # its pid is a process that has ended
+    live = os.getppid()  # the process that started pytest: alive
+    (tmp_path / f".abc.tmp-{dead.pid}").mkdir()
+    (tmp_path / f".abd.tmp-{dead.pid}-0a1b2c3d").mkdir()  # write_failed_run's form
+    (tmp_path / f".abe.tmp-{live}").mkdir()  # another process's run in flight: kept
+    (tmp_path / ".abf.tmp-x").mkdir()  # not ours to judge: kept
     (tmp_path / ".abc.old-9").mkdir()
     (tmp_path / "abc").mkdir()
-    assert sorted(clean_stale(tmp_path)) == [".abc.old-9", ".abc.tmp-123"]
-    assert [p.name for p in tmp_path.iterdir()] == ["abc"]
+    removed = sorted(clean_stale(tmp_path))
+    assert removed == [".abc.old-9", f".abc.tmp-{dead.pid}", f".abd.tmp-{dead.pid}-0a1b2c3d"]
+    left = sorted(p.name for p in tmp_path.iterdir())
+    assert left == [f".abe.tmp-{live}", ".abf.tmp-x", "abc"]
 
 
 def test_summary_table_types_labels_and_missing_runs(tmp_path):

@@ -230,7 +230,9 @@ def read_plan(out: Path) -> list[dict[str, Any]]:
             path, "", None, f"the plan of a batch folder, written by drivermodel batch ({why})"
         ) from None
     ok = isinstance(plan, list) and all(
-        isinstance(e, dict) and isinstance(e.get("run_id"), str) and isinstance(e.get("labels", {}), dict)
+        isinstance(e, dict)
+        and isinstance(e.get("run_id"), str)
+        and isinstance(e.get("labels", {}), dict)
         for e in plan
     )
     if not ok:

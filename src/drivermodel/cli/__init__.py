@@ -36,6 +36,10 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as err:
         print(f"drivermodel: error: {err.one_line()}", file=sys.stderr)
         return 2
+    except OSError as err:  # e.g. the disk filled up while writing: one line, no traceback
+        where = f"{err.filename}: " if getattr(err, "filename", None) else ""
+        print(f"drivermodel: error: {where}{err.strerror or err}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("drivermodel: interrupted", file=sys.stderr)
         return 130

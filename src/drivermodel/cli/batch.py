@@ -24,6 +24,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--retry-failed", action="store_true", help="rerun runs recorded as failed")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--allow-large",
+        action="store_true",
+        help="accept more than 10000 runs (up to 1000000; see drivermodel.batch.spec.MAX_RUNS)",
+    )
     p.set_defaults(func=main)
 
 
@@ -33,7 +38,7 @@ def main(args: argparse.Namespace) -> int:
 
     if args.workers is not None and args.workers < 1:
         raise InputError(None, "--workers", args.workers, "an integer >= 1")
-    batch = load_batch(args.batch)
+    batch = load_batch(args.batch, allow_large=args.allow_large)
     out = args.out if args.out is not None else Path("results") / batch.name
     res = run_batch(
         batch,

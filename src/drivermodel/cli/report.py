@@ -31,6 +31,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="also write each run's animated viewer (OUT/views/<run_id>.html), linked per run",
     )
+    p.add_argument(
+        "--rebuild",
+        action="store_true",
+        help="first rebuild DIR/summary.parquet (and .csv) from DIR/plan.json and the run "
+        "folders (e.g. after a damaged summary)",
+    )
     p.set_defaults(func=main)
 
 
@@ -80,6 +86,17 @@ def main(args: argparse.Namespace) -> int:
     from drivermodel.metrics.thresholds import parse_cli_thresholds
     from drivermodel.report.build import build, resolve_thresholds
 
+    if args.rebuild:
+        from drivermodel.batch.store import rebuild_summary
+
+        if not args.dir.is_dir():
+            from drivermodel.errors import InputError
+
+            raise InputError(
+                None, "DIR", str(args.dir), "a batch folder written by drivermodel batch"
+            )
+        table = rebuild_summary(args.dir)
+        print(f"rebuilt {args.dir / 'summary.parquet'} from {len(table)} planned runs")
     thresholds = resolve_thresholds(args.dir, parse_cli_thresholds(args.threshold))
     report = build(args.dir, args.out, seed=args.seed, thresholds=thresholds, views=args.views)
     print("\n".join(summary_lines(report)))

@@ -36,6 +36,9 @@ def main(args: argparse.Namespace) -> int:
 
     overrides = {"run.seed": args.seed} if args.seed is not None else None
     scenario = load_scenario(args.scenario, overrides)
+    from drivermodel.io import writable_folder
+
+    writable_folder(args.out)  # a one-line error for an odd --out, before the run
     result = run_scenario(scenario, args.out)
     s = result.summary
     print(f"run {s['run_id']}: {result.status} ({result.message})")

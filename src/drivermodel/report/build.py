@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import dataclasses
 import html
-import tomllib
+import os
+import shutil
+import uuid
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -11,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.errors import InputError
+from drivermodel.io import read_toml, writable_folder
 from drivermodel.metrics.thresholds import SafetyThresholds, thresholds_from
 from drivermodel.report.compare import factor_independent, paired_comparisons
 from drivermodel.report.figures import acceptance_figure, ecdf_figure, trajectory_figure
@@ -36,7 +40,8 @@ from drivermodel.report.tables import (
     metrics_table,
     rates_table,
 )
-from drivermodel.report.views import runs_section, write_views
+from drivermodel.report.views import VIEWS_DIR, runs_section, write_views
+from drivermodel.sim.run import publish_run_folder
 
 
 @dataclass(frozen=True)
@@ -51,13 +56,11 @@ class Report:
 
 def _batch_thresholds(batch_dir: Path) -> tuple[SafetyThresholds, str | None]:
     file = batch_dir / "batch.toml"
-    if not file.is_file():
+    if not file.exists():
         return SafetyThresholds(), None
-    try:
-        data = tomllib.loads(file.read_text())
-    except (OSError, tomllib.TOMLDecodeError):
-        return SafetyThresholds(), None
-    over = (data.get("report") or {}).get("thresholds")
+    data = read_toml(file, "batch file (the copy drivermodel batch keeps in its folder)")
+    report = data.get("report") or {}
+    over = report.get("thresholds") if isinstance(report, dict) else None
     return thresholds_from(over, file), str(file) if over else None
 
 
@@ -118,27 +121,72 @@ def build(
 ) -> Report:
     """:func:`build_report`, returning the :class:`Report` (HTML path and summary numbers)."""
     batch_dir = Path(batch_dir)
+    if type(seed) is not int or seed < 0:
+        raise InputError(None, "--seed", seed, "an integer >= 0")
+    df, axes = read_batch_folder(batch_dir)
+    t = thresholds if thresholds is not None else resolve_thresholds(batch_dir)
+    final = Path(out) if out is not None else batch_dir / "report"
+    if final.exists() and (
+        not final.is_dir() or (any(final.iterdir()) and not (final / "report.html").exists())
+    ):
+        raise InputError(
+            None, "--out", str(final), "a new folder, an empty one or an earlier report folder"
+        )
+    writable_folder(final.parent, "--out")
+    # built in a temporary folder beside the final one (relative links stay the same) and
+    # renamed into place: a failure or a kill leaves the old report, never half a new one
+    work = final.parent / f".{final.name}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+    work.mkdir()
+    try:
+        old_views = final / VIEWS_DIR
+        if not views and old_views.is_dir():  # keep the viewers written before
+            shutil.copytree(old_views, work / VIEWS_DIR)
+        report = _write(batch_dir, df, axes, work, seed, t, n_boot, n_boot_gaps, views)
+        publish_run_folder(work, final)
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise
+    return dataclasses.replace(report, html=final / report.html.name)
+
+
+def read_batch_folder(batch_dir: Path) -> tuple[pd.DataFrame, list[str]]:
+    """The summary table and the label axes of a batch folder; an :class:`InputError` naming
+    the damaged file (and how to rebuild the summary) if one cannot be read."""
     table = batch_dir / "summary.parquet"
+    if not batch_dir.is_dir():
+        raise InputError(batch_dir, "", None, "a batch folder written by drivermodel batch")
     if not table.is_file():
         accepted = "a batch folder written by drivermodel batch"
         raise InputError(batch_dir, "summary.parquet", str(table), accepted)
-    if type(seed) is not int or seed < 0:
-        raise InputError(None, "--seed", seed, "an integer >= 0")
-    t = thresholds if thresholds is not None else resolve_thresholds(batch_dir)
-    df = pd.read_parquet(table)
+    rebuild = f"rebuild it from the run folders: drivermodel report --rebuild {batch_dir}"
+    try:
+        df = pd.read_parquet(table)
+    except Exception as err:  # ArrowInvalid, OSError, ...: whatever a damaged file raises
+        why = str(err).splitlines()[0][:120] if str(err) else type(err).__name__
+        raise InputError(table, "", None, f"a readable summary table ({why}); {rebuild}") from None
+    missing = [c for c in ("run_id", "status") if c not in df.columns]
+    if missing:
+        raise InputError(table, "", None, f"a summary table with columns {missing} ({rebuild})")
     axes: list[str] = []
-    plan = batch_dir / "plan.json"
-    if plan.is_file():
-        import json
+    if (batch_dir / "plan.json").exists():
+        from drivermodel.batch.store import read_plan
 
-        try:
-            axes = list(
-                dict.fromkeys(k for e in json.loads(plan.read_text()) for k in e.get("labels", {}))
-            )
-        except (OSError, ValueError):
-            axes = []
-    out = Path(out) if out is not None else batch_dir / "report"
-    out.mkdir(parents=True, exist_ok=True)
+        axes = list(dict.fromkeys(k for e in read_plan(batch_dir) for k in e["labels"]))
+    return df, axes
+
+
+def _write(
+    batch_dir: Path,
+    df: pd.DataFrame,
+    axes: list[str],
+    out: Path,
+    seed: int,
+    t: SafetyThresholds,
+    n_boot: int,
+    n_boot_gaps: int,
+    views: bool,
+) -> Report:
+    """Write the report of a batch's summary table ``df`` into the folder ``out``."""
     rng = np.random.default_rng(seed)
     cols = group_columns(df, axes)
     done = df[df["status"].isin(["ok", "collision"])]
@@ -490,7 +538,5 @@ def build(
     parts += runs_section(df, out, cols, problems)
     parts.append("</body></html>")
     path = out / "report.html"
-    tmp = out / ".report.html.tmp"
-    tmp.write_text("\n".join(parts))
-    tmp.replace(path)
+    path.write_text("\n".join(parts))
     return Report(path, summary, rates, t)
