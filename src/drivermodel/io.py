@@ -129,6 +129,29 @@ def read_toml(path: str | Path, what: str, field: str = "", value: Any = None) -
     return parse_toml(read_text(path, what, field, value), path, what)
 
 
+def read_csv_table(path: str | Path, what: str = "CSV table") -> Any:
+    """A CSV input file as a pandas DataFrame (regular, UTF-8, not empty); every problem one
+    :class:`InputError` line (for ``drivermodel fit`` data: ``cognition.fitting.load_trials``
+    should call this instead of ``pd.read_csv(path)``)."""
+    import io as _io
+
+    import pandas as pd
+
+    text = read_text(path, what)
+    try:
+        df = pd.read_csv(_io.StringIO(text))
+    except pd.errors.EmptyDataError:
+        raise InputError(
+            path, "", None, f"a {what} with a header row and data (it is empty)"
+        ) from None
+    except (pd.errors.ParserError, ValueError) as err:
+        why = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        raise InputError(path, "", None, f"a {what} ({why})") from None
+    if df.empty:
+        raise InputError(path, "", None, f"a {what} with at least one data row")
+    return df
+
+
 def file_digest(path: str | Path) -> str:
     """The SHA-256 of a file's content (for run ids: a result depends on contents, not names)."""
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()

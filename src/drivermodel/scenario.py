@@ -318,6 +318,8 @@ def _resolve_phenotype(data: dict[str, Any], source: Path | None) -> dict[str, A
         check_regular_file(path, "phenotype file")
     except InputError as err:
         raise InputError(source, "driver.params.phenotype", phen, err.accepted) from None
+    # its encoding and TOML checked safely here (an error inside it names the phenotype file)
+    read_toml(path, "phenotype file")
     data = copy.deepcopy(data)
     data["driver"]["params"]["phenotype"] = str(path.resolve())
     return data

@@ -18,7 +18,7 @@ PHENOTYPE = REPO / "src" / "drivermodel" / "cognition" / "phenotypes" / "neutral
 
 def coupled_with_phenotype_file(folder: Path, value: str = "mine.toml") -> Path:
     text = (REPO / "scenarios" / "coupled_allway.toml").read_text()
-    text = text.replace('[driver.params]\n', f'[driver.params]\nphenotype = "{value}"\n', 1)
+    text = text.replace("[driver.params]\n", f'[driver.params]\nphenotype = "{value}"\n', 1)
     path = folder / "scen.toml"
     path.write_text(text)
     return path
@@ -220,3 +220,35 @@ def test_files_referenced_by_a_scenario_must_be_regular(tmp_path):
     path = coupled_with_phenotype_file(tmp_path)
     with pytest.raises(InputError, match="not a regular file"):
         load_scenario(path)
+
+
+@pytest.mark.parametrize(
+    "data, words",
+    [(b"alpha = 1\n# \xe9\n", "byte 12 is not UTF-8"), (b"[drift\n", "valid TOML")],
+)
+def test_a_damaged_phenotype_file_names_itself(tmp_path, data, words):
+    (tmp_path / "mine.toml").write_bytes(data)
+    path = coupled_with_phenotype_file(tmp_path)
+    msg = pytest.raises(InputError, load_scenario, path).value.one_line()
+    assert msg.startswith(f"{(tmp_path / 'mine.toml').resolve()}: ") and words in msg
+
+
+def test_csv_inputs_are_read_safely(tmp_path):
+    from drivermodel.io import read_csv_table
+
+    for name, data, words in [
+        ("empty.csv", b"", "it is empty"),
+        ("latin.csv", b"a,b\n1,\xe9\n", "not UTF-8"),
+        ("header.csv", b"a,b\n", "at least one data row"),
+        ("bad.csv", b'a,b\n1,"2\n', "CSV"),
+    ]:
+        (tmp_path / name).write_bytes(data)
+        msg = pytest.raises(InputError, read_csv_table, tmp_path / name).value.one_line()
+        assert words in msg and "\n" not in msg, msg
+    os.mkfifo(tmp_path / "fifo.csv")
+    assert (
+        "regular"
+        in pytest.raises(InputError, read_csv_table, tmp_path / "fifo.csv").value.one_line()
+    )
+    (tmp_path / "ok.csv").write_text("a,b\n1,2\n")
+    assert read_csv_table(tmp_path / "ok.csv").shape == (1, 2)
