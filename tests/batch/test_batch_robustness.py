@@ -240,3 +240,24 @@ def test_odd_out_and_unreachable_scheduler_are_one_line(tmp_path, capsys):
     assert "--scheduler" in one_line(capsys) and not out.exists()
     assert cli_main(["run", str(BASE), "--out", str(afile)]) == 2
     assert "--out" in one_line(capsys)
+
+
+def test_report_on_damaged_run_folders_warns_and_lists_them(tmp_path, capsys):
+    synthetic_folder(tmp_path)
+    for i in range(6):  # complete the run folders the report reads
+        d = tmp_path / "runs" / f"r{i}"
+        pd.DataFrame({"t": [0.0]}).to_parquet(d / "timeseries.parquet")
+        pd.DataFrame({"t": [0.0]}).to_parquet(d / "foes.parquet")
+        (d / "geometry.json").write_text("{}")
+    assert cli_main(["report", str(tmp_path)]) == 0
+    assert "warning" not in capsys.readouterr().err
+    (tmp_path / "runs" / "r1" / "timeseries.parquet").write_bytes(b"garbage")
+    import shutil
+
+    shutil.rmtree(tmp_path / "runs" / "r2")
+    assert cli_main(["report", str(tmp_path)]) == 0
+    err = capsys.readouterr().err
+    assert "warning: 2 finished run folder(s) missing or damaged" in err
+    text = (tmp_path / "report" / "report.html").read_text()
+    assert "Damaged run folders" in text
+    assert "runs/r1/timeseries.parquet: ArrowInvalid" in text and "no folder runs/r2" in text

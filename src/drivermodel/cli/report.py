@@ -100,5 +100,15 @@ def main(args: argparse.Namespace) -> int:
     thresholds = resolve_thresholds(args.dir, parse_cli_thresholds(args.threshold))
     report = build(args.dir, args.out, seed=args.seed, thresholds=thresholds, views=args.views)
     print("\n".join(summary_lines(report)))
+    if report.damaged:
+        import sys
+
+        first = next(iter(sorted(report.damaged.items())))
+        print(
+            f"drivermodel: warning: {len(report.damaged)} finished run folder(s) missing or "
+            f"damaged (e.g. {first[1]}), listed in the report: delete them and rerun the "
+            "batch to redo them",
+            file=sys.stderr,
+        )
     print(f"report: {report.html}")
     return 0

@@ -52,6 +52,8 @@ class Report:
     summary: pd.DataFrame  # per group: runs, rates, critical gap, wait (the top table)
     rates: pd.DataFrame  # rates.csv, one row per group, in the order of summary
     thresholds: SafetyThresholds
+    #: run_id -> what is wrong with the folder of a finished run (missing, unreadable file)
+    damaged: dict[str, str] = dataclasses.field(default_factory=dict)
 
 
 def _batch_thresholds(batch_dir: Path) -> tuple[SafetyThresholds, str | None]:
@@ -534,9 +536,58 @@ def _write(
             failed[[c for c in ("run_id", "message") if c in failed]].to_html(index=False),
         ]
     # each run (and the runs behind each conflict) linked to its viewer
+    damaged = damaged_runs(batch_dir, df)
+    if damaged:
+        parts += [
+            "<h2>Damaged run folders</h2>",
+            f"<p class='note'>{len(damaged)} finished run(s) whose folder is missing or has an "
+            "unreadable file: their rows of the summary table count in the rates and measures; "
+            "what the report reads from their folders (offered gaps, trajectories, viewers) is "
+            "incomplete. To redo them, delete their folders and run the batch again (a batch "
+            "reruns the runs without a folder).</p>",
+            html_table(
+                ["run", "problem"],
+                [[html.escape(k), html.escape(v)] for k, v in sorted(damaged.items())],
+                left=2,
+            ),
+        ]
     problems = write_views(batch_dir, df, out) if views else {}
     parts += runs_section(df, out, cols, problems)
     parts.append("</body></html>")
     path = out / "report.html"
     path.write_text("\n".join(parts))
-    return Report(path, summary, rates, t)
+    return Report(path, summary, rates, t, damaged)
+
+
+#: the files of a finished run folder the report reads (``drivermodel.sim.run``)
+RUN_FILES = ("summary.json", "timeseries.parquet", "foes.parquet", "geometry.json")
+
+
+def damaged_runs(batch_dir: Path, df: pd.DataFrame) -> dict[str, str]:
+    """run_id -> the problem of each finished run whose folder is missing or has a file that
+    cannot be read (parquet footers and JSON are read; the data are not)."""
+    import json
+
+    import pyarrow.parquet as pq
+
+    out: dict[str, str] = {}
+    finished = df[df["status"].isin(["ok", "collision"])]
+    for _, row in finished.iterrows():
+        rid = str(row["run_id"])
+        rel = row.get("run_dir") if isinstance(row.get("run_dir"), str) else f"runs/{rid}"
+        d = batch_dir / rel
+        if not d.is_dir():
+            out[rid] = f"no folder {rel}"
+            continue
+        for name in RUN_FILES:
+            f = d / name
+            try:
+                if name.endswith(".parquet"):
+                    pq.read_metadata(f)
+                else:
+                    json.loads(f.read_text(encoding="utf-8"))
+            except Exception as err:  # whatever a damaged file raises
+                why = "missing" if not f.exists() else type(err).__name__
+                out[rid] = f"{rel}/{name}: {why}"
+                break
+    return out
