@@ -214,9 +214,20 @@ def batch_cases(n_random: int = 10, seed: int = 0) -> list[Case]:
         ),
     ]
     rng = random.Random(seed)
+    paths = ["demand.scale", "run.after_exit", "ego.insert_time", "rates.body_step",
+             "ego.approach_distance", "demand.violator_probability", "run.duration",
+             "driver.params.critical_gap", "demand.vtypes.car.length"]  # fmt: skip
+    bad_seeds = ["[1, 1]", "[-1]", "[]", "[1.5]", '"x"', "[2147483648]", "[true]"]
     for i in range(n_random):
-        lines = _numeric_lines(base)
-        line = rng.choice(lines)
+        kind = rng.randrange(4)
         value = rng.choice(BAD_NUMBERS)
-        c.append(Case(f"random{i}", _set_value(base, line, value).encode(), "bad", "batch"))
+        if kind == 0:
+            text = base.replace("= 40.0", f"= {value}")
+        elif kind == 1:
+            text = base.replace(rng.choice(["= 8.0 }", "= 4.5 }"]), f"= {value} }}")
+        elif kind == 2:
+            text = base.replace("seeds = [1, 2, 3, 4]", f"seeds = {rng.choice(bad_seeds)}")
+        else:
+            text = base + f'\n[grid]\n"{rng.choice(paths)}" = [1.0, {value}]\n'
+        c.append(Case(f"random{i}", text.encode(), "bad", "batch"))
     return c

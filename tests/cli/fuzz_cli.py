@@ -56,7 +56,7 @@ def classify(case: Case, rc: int | None, stderr: str, out: Path) -> str:
 
 def run_case(case: Case, root: Path, timeout: float) -> tuple[str, str]:
     path = stage(case, root)
-    out = root / "out" / case.name
+    out = root / "out" / f"{case.kind}-{case.name}"
     env = {**os.environ, "PYTHONWARNINGS": "ignore"}
     try:
         p = subprocess.run(
