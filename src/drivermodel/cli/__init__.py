@@ -41,6 +41,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"drivermodel: error: {where}{err.strerror or err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
+        import logging
+
+        # a batch's cluster torn down mid-way: its event loop would log the closed
+        # connections' errors (tracebacks) as the interpreter exits; one line is enough
+        for name in ("asyncio", "distributed", "tornado"):
+            logging.getLogger(name).setLevel(logging.CRITICAL + 1)
         print("drivermodel: interrupted", file=sys.stderr)
         return 130
 
