@@ -127,16 +127,8 @@ class WarmUp(WorkerPlugin):
     name = "drivermodel-warm-up"
 
     def setup(self, worker: Any) -> None:
-        import signal
-
         from drivermodel.sim.run import warm_up
 
-        # Ctrl-C reaches the whole process group: the client stops the batch and closes the
-        # cluster; a worker that took it too would print its own KeyboardInterrupt traceback
-        try:
-            signal.signal(signal.SIGINT, signal.SIG_IGN)
-        except ValueError:  # not the worker process's main thread: leave it
-            pass
         warm_up()
 
 
