@@ -61,6 +61,9 @@ def main(args: argparse.Namespace) -> int:
         path = default_scenario()
         print(f"scenario: {path} (the default)")
     scenario = load_scenario(path, overrides)
+    from drivermodel.io import writable_folder
+
+    writable_folder(args.out)  # a one-line error for an odd --out, before the run
     result = run_scenario(scenario, args.out)
     s = result.summary
     print(f"run {s['run_id']}: {result.status} ({result.message})")

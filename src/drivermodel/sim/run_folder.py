@@ -112,7 +112,7 @@ def write_failed_run(
     """Record a run that could not even produce its own folder (it raised, its worker died):
     the resolved scenario, ``summary.json`` with status "failed" and the one-line message,
     and ``error.txt`` with the detail (e.g. a traceback). Written atomically."""
-    folder = RunFolder(runs_dir, scenario, tag=uuid.uuid4().hex[:8])
+    folder = RunFolder(runs_dir, scenario, tag=f"{os.getpid()}-{uuid.uuid4().hex[:8]}")
     folder.write_error(detail or message)
     return folder.publish(failure_summary(scenario, message))
 

@@ -38,7 +38,7 @@ def write_sumo_replay(run_dir: str | Path) -> Path:
     """Write ``sumo/replay.sumocfg`` (and the vehicle types it loads) for a run folder that
     kept its FCD; returns the configuration. Raises :class:`InputError` without FCD."""
     from drivermodel.scenario import load_scenario
-    from drivermodel.sim.run import traffic_config
+    from drivermodel.sim.build import traffic_config
     from drivermodel.traffic.config import EGO_VTYPE
     from drivermodel.traffic.sumo_setup import all_vtypes, vtype_xml
 
