@@ -68,6 +68,30 @@ def test_gap_drift_saturates_without_road_user_and_right_of_way_adds_gap():
     assert gap.rate(0, row) - gap.rate(0, ev) == pytest.approx(2.0)
 
 
+@pytest.mark.parametrize("drift", [DriftGap(), DriftAttentionGated(), DriftConstant(0.7)])
+def test_rate_and_rate_array_are_one_formula_right_of_way_included(drift):
+    """Issue 16: the per-step rate and the array form (grid solver, fitting) agree, row_gap too."""
+    tta = np.array([0.5, 3.0, 7.5, 30.0, np.inf])
+    dist = np.array([5.0, 50.0, 120.0, 400.0, np.inf])
+    for row in (False, True):
+        arr = drift.rate_array(0.2, tta, dist, row)
+        evs = [GapEvidence(a, d, right_of_way=row) for a, d in zip(tta, dist, strict=True)]
+        one = [drift.rate(0.2, ev) for ev in evs]
+        np.testing.assert_array_equal(arr, one)
+    # per condition, and through the grid solver: the right of way adds row_gap to the gap
+    mixed = drift.rate_array(0.0, tta[:2], dist[:2], np.array([False, True]))
+    assert mixed[0] == drift.rate(0.0, GapEvidence(tta[0], dist[0]))
+    assert mixed[1] == drift.rate(0.0, GapEvidence(tta[1], dist[1], right_of_way=True))
+    m = DecisionModel(drift=drift)
+    a = solve_fpt(m, [5.0, 5.0], [120.0, 120.0], right_of_way=[False, True])
+    b = solve_fpt(m, [5.0], [120.0])
+    np.testing.assert_array_equal(a.p_up[0], b.p_up[0])
+    if isinstance(drift, DriftGap):  # the credited gap makes "go" more likely
+        assert a.p_up[1].sum() > a.p_up[0].sum() + 0.05
+    else:
+        np.testing.assert_array_equal(a.p_up[1], a.p_up[0])
+
+
 def test_attention_gated_without_lapses_equals_gap_drift():
     gated = DriftAttentionGated(lapse_rate=0.0)
     ev = GapEvidence(5.0, 120.0)

@@ -1,11 +1,12 @@
 """Drift components: the rate A(t) [1/s] at which evidence for "go" accumulates.
 
-Contract: ``rate(t, ev) -> float`` for one step (plain floats, no numpy), and
-``rate_array(t, tta, distance) -> ndarray`` for the grid solver and batched simulator (arrays
-broadcast; conditions x time). Attention gating is a two-state Markov chain
-(attending <-> lapsed) whose switching rates a component exposes through ``lapse_rates()``,
-and the factor on the noise during a lapse through ``lapse_noise_factor()``; the stepper and
-the solvers apply them, so the rate methods return the attending value.
+Contract: ``rate(t, ev) -> float`` for one step, and ``rate_array(t, tta, distance,
+right_of_way=False) -> ndarray`` for the grid solver and batched simulator (arrays broadcast;
+conditions x time). Both evaluate one formula (``rate`` is ``rate_array`` at one point), so the
+stepper, the grid solver and the fits see the same drift. Attention gating is a two-state
+Markov chain (attending <-> lapsed) whose switching rates a component exposes through
+``lapse_rates()``, and the factor on the noise during a lapse through ``lapse_noise_factor()``;
+the stepper and the solvers apply them, so the rate methods return the attending value.
 The external additive input (body -> cognition coupling) is an argument of the stepper.
 """
 
@@ -44,10 +45,13 @@ class DriftConstant(_AlwaysAttending):
         check(self, "drift", math.isfinite(self.drift), "expected a finite number [1/s]")
 
     def rate(self, t: float, ev: GapEvidence) -> float:
-        return self.drift
+        return float(self.rate_array(t, ev.tta, ev.distance, ev.right_of_way))
 
-    def rate_array(self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike) -> NDArray:
-        return np.broadcast_to(np.float64(self.drift), np.broadcast(t, tta, distance).shape)
+    def rate_array(
+        self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike, right_of_way: ArrayLike = False
+    ) -> NDArray:
+        shape = np.broadcast(t, tta, distance, right_of_way).shape
+        return np.broadcast_to(np.float64(self.drift), shape)
 
 
 @dataclass(frozen=True)
@@ -71,19 +75,17 @@ class DriftGap(_AlwaysAttending):
         check(self, "gap_cap", self.gap_cap > 0, "expected a number > 0 [s]")
         check(self, "row_gap", math.isfinite(self.row_gap), "expected a finite number [s]")
 
-    def _gap(self, tta: float, distance: float) -> float:
-        g = tta + self.beta * distance
-        return self.gap_cap if g > self.gap_cap else g
-
     def rate(self, t: float, ev: GapEvidence) -> float:
-        g = self._gap(ev.tta, ev.distance)
-        if ev.right_of_way:
-            g += self.row_gap
-        return self.alpha * (g - self.theta)
+        return float(self.rate_array(t, ev.tta, ev.distance, ev.right_of_way))
 
-    def rate_array(self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike) -> NDArray:
+    def rate_array(
+        self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike, right_of_way: ArrayLike = False
+    ) -> NDArray:
+        """alpha (min(TTA + beta d, gap_cap) + row_gap [right of way] - theta), broadcast."""
         g = np.minimum(np.asarray(tta) + self.beta * np.asarray(distance), self.gap_cap)
-        return np.broadcast_to(self.alpha * (g - self.theta), np.broadcast(t, tta, distance).shape)
+        g = g + self.row_gap * np.asarray(right_of_way, dtype=float)
+        shape = np.broadcast(t, tta, distance, right_of_way).shape
+        return np.broadcast_to(self.alpha * (g - self.theta), shape)
 
 
 @dataclass(frozen=True)

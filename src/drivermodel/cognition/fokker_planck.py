@@ -79,9 +79,12 @@ def solve_fpt(
     start_substeps: int = 10,
     max_cfl: float = 1.5,
     max_substeps: int = 8,
+    right_of_way: ArrayLike = False,
 ) -> FptSolution:
     """First-passage probabilities per step for each (tta [s], distance [m]) condition.
 
+    ``right_of_way`` (bool, per condition or for all) is the evidence's right-of-way flag, held
+    over the window (the drift's ``row_gap`` term).
     ``dt`` [s] is the output (and main integration) step; the first two steps, where the
     density is still a near-point mass and BDF2 would lose its order, are integrated with
     ``start_substeps`` sub-steps each. ``n_cells`` is M, the number of cells across the bounds.
@@ -97,8 +100,9 @@ def solve_fpt(
     """
     tta = np.atleast_1d(np.asarray(tta, dtype=float))
     distance = np.atleast_1d(np.asarray(distance, dtype=float))
-    tta, distance = np.broadcast_arrays(tta, distance)
-    tta, distance = tta.ravel(), distance.ravel()
+    row = np.atleast_1d(np.asarray(right_of_way, dtype=bool))
+    tta, distance, row = np.broadcast_arrays(tta, distance, row)
+    tta, distance, row = tta.ravel(), distance.ravel(), row.ravel()
     if np.any(tta <= 0) or np.any(distance < 0):
         raise ValueError("need tta > 0 and distance >= 0")
     n_t = int(round(t_max / dt))
@@ -106,14 +110,16 @@ def solve_fpt(
         raise ValueError("need t_max >= 3 dt and n_cells >= 4")
     parts = []
     for s in range(0, tta.size, _CHUNK):
-        tt, dd = tta[s : s + _CHUNK], distance[s : s + _CHUNK]
-        up, low = _solve_chunk(model, tt, dd, n_t, dt, n_cells, start_substeps)
+        tt, dd, rr = tta[s : s + _CHUNK], distance[s : s + _CHUNK], row[s : s + _CHUNK]
+        up, low = _solve_chunk(model, tt, dd, rr, n_t, dt, n_cells, start_substeps)
         if min(up.min(), low.min()) < -1e-7:  # too coarse where the mass leaves: refine
             undecided = 1.0 - np.cumsum(up + low, axis=1) + up + low  # at each step's start
-            sub = _substeps(model, tt, dd, n_t, dt, n_cells, max_cfl, undecided > 1e-6)
+            sub = _substeps(model, tt, dd, rr, n_t, dt, n_cells, max_cfl, undecided > 1e-6)
             sub = min(sub, max_substeps)
             if sub > 1:
-                up, low = _solve_chunk(model, tt, dd, n_t * sub, dt / sub, n_cells, start_substeps)
+                up, low = _solve_chunk(
+                    model, tt, dd, rr, n_t * sub, dt / sub, n_cells, start_substeps
+                )
                 up = up.reshape(tt.size, n_t, sub).sum(-1)
                 low = low.reshape(tt.size, n_t, sub).sum(-1)
         parts.append((up, low))
@@ -122,13 +128,14 @@ def solve_fpt(
     return FptSolution(t=np.arange(n_t + 1) * dt, p_up=p_up, p_low=p_low)
 
 
-def _substeps(model, tta, dist, n_t, dt, M, max_cfl, active) -> int:
+def _substeps(model, tta, dist, row, n_t, dt, M, max_cfl, active) -> int:
     """Steps per output step so that |V| dt / h <= max_cfl (V = A/b - (b'/b) y, |y| <= 1)
     wherever ``active`` (nc, n_t) marks probability still undecided."""
     t = np.arange(n_t + 1) * dt
     T = t[:, None]
     TTA = tta[None, :] - T
-    A = np.asarray(model.drift.rate_array(T, TTA, dist[None, :] * (1.0 - T / tta[None, :])))
+    D_ = dist[None, :] * (1.0 - T / tta[None, :])
+    A = np.asarray(model.drift.rate_array(T, TTA, D_, row[None, :]))
     b = np.asarray(model.bound.height_array(T, TTA), dtype=float)
     eps = 1e-6
     bp = (
@@ -143,7 +150,7 @@ def _substeps(model, tta, dist, n_t, dt, M, max_cfl, active) -> int:
     return max(1, int(np.ceil(v_max * dt / (2.0 / M) / max_cfl)))
 
 
-def _coefficients(model, tta, dist, t_end, h_step, M, compact=False):
+def _coefficients(model, tta, dist, row, t_end, h_step, M, compact=False):
     """Per step (ending at t_end, length h_step): I - gamma L as (lower, diag, upper) for each
     attention state, and the outflow weights, all (n_steps, nc, ...). gamma = 2/3 h_step (BDF2).
 
@@ -154,7 +161,7 @@ def _coefficients(model, tta, dist, t_end, h_step, M, compact=False):
     T = t_end[:, None]
     TTA = tta[None, :] - T
     D_ = dist[None, :] * (1.0 - T / tta[None, :])
-    A = np.asarray(model.drift.rate_array(T, TTA, D_), dtype=float)
+    A = np.asarray(model.drift.rate_array(T, TTA, D_, row[None, :]), dtype=float)
     b = np.asarray(model.bound.height_array(T, TTA), dtype=float)
     if np.any(b <= 0):
         raise ValueError("the bound must stay > 0 over the window")
@@ -324,7 +331,7 @@ def _march_compiled(P, Q, Dh, gamma, h, x0, x_prev, has_prev, top, bot, last, be
             before[c, j] = x_old[j]
 
 
-def _solve_chunk(model, tta, dist, n_t, dt, M, k):
+def _solve_chunk(model, tta, dist, row, n_t, dt, M, k):
     nc = tta.size
     h = 2.0 / M
     y = -1.0 + h * np.arange(1, M)  # interior nodes
@@ -342,8 +349,8 @@ def _solve_chunk(model, tta, dist, n_t, dt, M, k):
     t_fine = hf * np.arange(1, 2 * k + 1)
     t_coarse = dt * np.arange(3, n_t + 1)
     compact = ns == 1 and HAVE_NUMBA
-    fine = _coefficients(model, tta, dist, t_fine, np.full(2 * k, hf), M, compact)
-    coarse = _coefficients(model, tta, dist, t_coarse, np.full(n_t - 2, dt), M, compact)
+    fine = _coefficients(model, tta, dist, row, t_fine, np.full(2 * k, hf), M, compact)
+    coarse = _coefficients(model, tta, dist, row, t_coarse, np.full(n_t - 2, dt), M, compact)
     lap_f = (lapse_on, lapse_off, np.full(2 * k, 2.0 / 3.0 * hf))
     lap_c = (lapse_on, lapse_off, np.full(n_t - 2, 2.0 / 3.0 * dt))
     # the fine phase needs q at t = dt as well: run it in two halves

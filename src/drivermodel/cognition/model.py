@@ -23,7 +23,9 @@ from drivermodel.cognition.start import STARTS, StartFixed
 
 class Drift(Protocol):
     def rate(self, t: float, ev: GapEvidence) -> float: ...  # [1/s] while attending
-    def rate_array(self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike) -> NDArray: ...
+    def rate_array(
+        self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike, right_of_way: ArrayLike = False
+    ) -> NDArray: ...
     def lapse_rates(self) -> tuple[float, float]: ...  # [1/s] attending->lapsed, lapsed->attending
     def lapse_noise_factor(self) -> float: ...  # [-] on the noise during a lapse
     def lapse_at_start(self) -> float: ...  # [-] probability of starting in a lapse
