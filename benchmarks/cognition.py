@@ -81,7 +81,8 @@ def _pyddm_model(dx: float):
     import pyddm
     from scipy import stats
 
-    from drivermodel.cognition.pyddm_reference import zgonnikov_components
+    sys.path.insert(0, str(ROOT / "tests"))  # the pyddm reference model is test-only code
+    from _pyddm_reference import zgonnikov_components
 
     DriftZ, BoundZ = zgonnikov_components()
 

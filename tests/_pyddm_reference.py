@@ -1,5 +1,6 @@
 """The published model of Zgonnikov, Abbink & Markkula (2022) written for pyddm: the
-independent reference our solvers are checked and timed against.
+independent reference our solvers are checked (``tests/cognition``) and timed
+(``benchmarks/cognition.py``) against. Test-only: not part of the package.
 
 pyddm is a test/benchmark-only dependency (the ``test`` extra), so it is imported when
 :func:`zgonnikov_components` is first called, never at import of this module.

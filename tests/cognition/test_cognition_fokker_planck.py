@@ -114,7 +114,7 @@ def test_predict_is_vectorised_over_conditions():
 # ---- pyddm (test-only dependency) on time-varying drift and collapsing bounds -----------------
 pyddm = pytest.importorskip("pyddm")
 
-from drivermodel.cognition.pyddm_reference import zgonnikov_components  # noqa: E402
+from _pyddm_reference import zgonnikov_components  # noqa: E402
 
 _DriftZ, _BoundZ = zgonnikov_components()
 

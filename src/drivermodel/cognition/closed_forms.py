@@ -3,7 +3,17 @@
 dx = A dt + c dW, x(0) = x0, absorbing bounds at +z ("go") and -z ("wait").
 
 The paper's eq 2 (DT) and eq 3 (ER) carry ``exp(+2 x0 A / c^2)``; the correct factor is
-``exp(-2 x0 A / c^2)`` with x0 measured toward the go bound (DESIGN.md). The forms used here
+``exp(-2 x0 A / c^2)`` with x0 measured toward the go bound. Corrected, with E = exp(2 z A / c^2)
+and X = 1 - exp(-2 x0 A / c^2):
+
+    ER = P(hit -z) = 1 / (1 + E) - X / (E - 1/E)                                  (eq 3)
+    DT = (z / A) tanh(z A / c^2) + (2 z / A) X / (E - 1/E) - x0 / A               (eq 2)
+
+the first-passage probability and mean time of Brownian motion with drift between two absorbing
+barriers (Cox & Miller 1965, The Theory of Stochastic Processes, sec. 5.7; in this notation,
+Bogacz, Brown, Moehlis, Holmes & Cohen 2006, Psychological Review 113(4), appendix, the pure
+DDM's ER and DT with a starting point). The sign is checked against simulation and the
+Fokker-Planck solution in ``tests/cognition/test_cognition_closed_forms.py``. The forms used here
 are algebraically equal to the corrected eq 2-3 but are written so that no exponential can
 overflow (only ``exp(-|.|)`` and ``expm1`` of non-positive arguments appear), and so that the
 A -> 0 limit is exact: ER = (z - x0)/(2z), DT = (z^2 - x0^2)/c^2 at A = 0, and a convergent
