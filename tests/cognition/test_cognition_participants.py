@@ -7,9 +7,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from drivermodel.cognition.fitting import load_trials
+from drivermodel.cognition.fitting import PARTICIPANT_FREE, fit_phenotype, load_trials
 from drivermodel.cognition.participants import (
     cross_validate,
+    cv_by_condition,
+    cv_summary,
     fit_participants,
     raw_proportions,
     read_fits,
@@ -17,6 +19,7 @@ from drivermodel.cognition.participants import (
     subset,
     write_fits,
 )
+from drivermodel.cognition.phenotypes import load_phenotype
 from drivermodel.errors import InputError
 
 DATA = Path(__file__).parent / "data" / "left_turn_trials_7subj.csv"
@@ -112,3 +115,73 @@ def test_cli_participant_all_writes_a_folder(tmp_path: Path, capsys) -> None:
 def test_cli_cv_needs_all(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="--cv"):
         _cli([str(DATA), "--participant", "129", "--cv", "--out", str(tmp_path / "x.toml")])
+
+
+def test_cli_fit_defaults_its_output_beside_the_data(tmp_path: Path, capsys) -> None:
+    """Issue 17: without --out the phenotype goes to <DATA stem>.fitted.toml beside the data,
+    and the path is printed; the fit's progress is shown on stderr meanwhile."""
+    small = tmp_path / "trials.csv"
+    df = pd.read_csv(DATA)
+    df[df.subj_id == 129].to_csv(small, index=False)
+    code = _cli([str(small), "--free", "theta", "--starts", "2"])
+    assert code == 0
+    out = tmp_path / "trials.fitted.toml"
+    captured = capsys.readouterr()
+    assert f"wrote {out}" in captured.out
+    ph = load_phenotype(out)
+    assert ph.name == "trials.fitted" and ph.model.drift.theta != 9.89
+    # the progress bar: evaluations with the start, the iteration and the best loss
+    assert "fit" in captured.err and "start=2/2" in captured.err and "best=" in captured.err
+    # --participant all: a folder <DATA stem>.fitted beside the data
+    assert _cli([str(small), "--participant", "all", "--free", "theta", "--starts", "1",
+                 "--no-progress"]) == 0  # fmt: skip
+    assert (tmp_path / "trials.fitted" / "participant_129.toml").exists()
+    assert "best=" not in capsys.readouterr().err  # --no-progress: no bar
+
+
+def test_fit_progress_reports_every_evaluation() -> None:
+    d = _three()
+    part = subset(d, d.subject == "389")
+    seen: list[dict] = []
+    res = fit_phenotype(part, free=("theta", "b0"), n_starts=2, progress=seen.append)
+    assert len(seen) == res.n_evaluations
+    assert [s["evaluations"] for s in seen] == list(range(1, res.n_evaluations + 1))
+    assert {s["start"] for s in seen} == {0, 1} and all(s["n_starts"] == 2 for s in seen)
+    best = [s["best"] for s in seen]
+    # the best so far never rises
+    assert all(b1 <= b0 for b0, b1 in zip(best, best[1:], strict=False))
+    assert best[-1] == pytest.approx(min(s["loss"] for s in seen), rel=0, abs=0)
+    assert best[-1] <= res.loss
+    assert max(s["iteration"] for s in seen) >= 1
+
+
+def test_cli_bad_fit_csv_is_one_line_exit_2(tmp_path: Path, capsys) -> None:
+    from drivermodel.cli import main
+
+    empty = tmp_path / "empty.csv"
+    empty.write_text("")
+    bad = tmp_path / "bad.csv"
+    bad.write_text("subj_id,RT,tta_condition,d_condition,decision\n1,0.5,5,fast,Turn\n")
+    for path, field in ((empty, "cannot read"), (bad, "d_condition")):
+        assert main(["fit", str(path), "--no-progress"]) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and str(path) in err and field in err, err
+        assert not path.with_name(path.stem + ".fitted.toml").exists()  # nothing written
+
+
+@pytest.mark.slow
+def test_leave_one_participant_out_beats_the_raw_proportions() -> None:
+    """Issue 14: fitted on the other 6 participants, the model (PARTICIPANT_FREE: alpha, theta,
+    b0, mu) predicts the left-out participant's p(go) per condition with a lower RMSE than the
+    other participants' raw pooled proportions, on average over the 7 (measured 0.154 vs
+    0.161), and for 6 of the 7 (not participant 525: 0.225 vs 0.216)."""
+    data = load_trials(DATA)
+    cv, cond = cross_validate(data, free=PARTICIPANT_FREE, n_starts=2, seed=0)
+    v = cv_summary(cv)
+    assert v["met"] and v["rmse_model"] < v["rmse_raw"] - 0.005, v
+    assert v["wins"] >= 6, cv
+    # the RT side of the fit quality is reported: the model's mean go RT, out of sample, is
+    # within 0.2 s RMSE of the left-out participants' (the raw mean RTs do about as well)
+    assert v["rt_rmse_model"] < 0.2, v
+    by_cond = cv_by_condition(cond)
+    assert len(by_cond) == 9 and by_cond["rmse_model"].notna().all()

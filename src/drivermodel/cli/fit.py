@@ -1,8 +1,12 @@
-"""``drivermodel fit DATA.csv --out FITTED.toml``: fit a phenotype to gap-acceptance trials.
+"""``drivermodel fit DATA.csv [--out FITTED.toml]``: fit a phenotype to gap-acceptance trials.
 
-``--participant all --out DIR [--cv]``: fit every participant (one phenotype TOML each, the
-parameters' spread and per-condition fit quality as CSV), and with ``--cv`` the
-leave-one-participant-out cross-validation (``drivermodel.cognition.participants``).
+Without ``--out`` the phenotype goes to ``<DATA stem>.fitted.toml`` beside the data (a folder
+``<DATA stem>.fitted/`` with ``--participant all``); the path written is printed.
+``--participant all [--cv]``: fit every participant (one phenotype TOML each, the parameters'
+spread and per-condition fit quality as CSV), and with ``--cv`` the leave-one-participant-out
+cross-validation (``drivermodel.cognition.participants``). The fit's progress (start,
+iteration, evaluations, best loss) is shown on a tqdm bar on stderr, as the batch shows its
+runs; ``--no-progress`` turns it off.
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ from drivermodel.errors import InputError
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
-    from drivermodel.cognition.fitting import DEFAULT_FREE, FIT_PARAMETERS
+    from drivermodel.cognition.fitting import FIT_PARAMETERS, PARTICIPANT_FREE
 
     p = subparsers.add_parser(
         "fit",
@@ -32,8 +36,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--out",
         type=Path,
-        required=True,
-        help="phenotype TOML to write (a folder with --participant all)",
+        default=None,
+        help="phenotype TOML to write (a folder with --participant all); default: "
+        "<DATA stem>.fitted.toml (<DATA stem>.fitted/) beside the data",
     )
     p.add_argument(
         "--participant",
@@ -52,8 +57,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--free",
-        default=",".join(DEFAULT_FREE),
-        help=f"comma-separated parameters to fit, of {list(FIT_PARAMETERS)}",
+        default=None,
+        help=f"comma-separated parameters to fit, of {list(FIT_PARAMETERS)}; default: all of "
+        f"them for the group, {','.join(PARTICIPANT_FREE)} per participant (the "
+        "parameterisation that passes the leave-one-participant-out check)",
     )
     p.add_argument(
         "--loss",
@@ -73,12 +80,61 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--name", default=None, help="phenotype name to write (default: the output file's stem)"
     )
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
 
-def run(args: argparse.Namespace) -> int:
-    from drivermodel.cognition.fitting import FIT_PARAMETERS, fit_phenotype, load_trials
+class _Bar:
+    """The fit's progress on a tqdm bar (as the batch's runs): evaluations, and as postfix the
+    participant, the start, the optimiser's iteration and the best loss so far."""
 
+    def __init__(self, desc: str, enabled: bool, n_participants: int = 0) -> None:
+        from tqdm import tqdm
+
+        self.bar = tqdm(desc=desc, unit="eval", disable=not enabled, dynamic_ncols=True)
+        self.n_participants = n_participants
+        self.last = 0
+        self.best = float("inf")
+        self.subject = -1
+
+    def __call__(self, state: dict) -> None:
+        if state.get("subject", -1) != self.subject:  # a new fit: its own best
+            self.subject, self.best, self.last = state.get("subject", -1), float("inf"), 0
+        self.best = min(self.best, state["best"])
+        post = {}
+        if self.n_participants:
+            post["participant"] = f"{self.subject + 1}/{self.n_participants}"
+        post |= {
+            "start": f"{state['start'] + 1}/{state['n_starts']}",
+            "iter": state["iteration"],
+            "best": f"{self.best:.4f}",
+        }
+        self.bar.set_postfix(post, refresh=False)
+        self.bar.update(state["evaluations"] - self.last)
+        self.last = state["evaluations"]
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def _default_out(data: Path, folder: bool) -> Path:
+    """``<DATA stem>.fitted.toml`` (or the folder ``<DATA stem>.fitted``) beside the data."""
+    return data.with_name(data.stem + (".fitted" if folder else ".fitted.toml"))
+
+
+def run(args: argparse.Namespace) -> int:
+    from drivermodel.cognition.fitting import (
+        DEFAULT_FREE,
+        FIT_PARAMETERS,
+        PARTICIPANT_FREE,
+        fit_phenotype,
+        load_trials,
+    )
+
+    if args.free is None:
+        args.free = ",".join(DEFAULT_FREE if args.participant is None else PARTICIPANT_FREE)
+    if args.out is None:
+        args.out = _default_out(args.data, args.participant == "all")
     free = tuple(s.strip() for s in args.free.split(",") if s.strip())
     for name in free:
         if name not in FIT_PARAMETERS:
@@ -99,17 +155,23 @@ def run(args: argparse.Namespace) -> int:
         f"{args.data}: {len(data)} trials ({who}), {data.n_excluded} excluded "
         f"(RT <= 0, go RT > {args.max_go_rt:g} s), {int(data.go.sum())} go"
     )
+    print(f"fitting {', '.join(free)} ({args.loss}, {args.starts} starts)")
     t0 = time.perf_counter()
-    res = fit_phenotype(
-        data,
-        base=args.base,
-        free=free,
-        n_starts=args.starts,
-        rng=np.random.default_rng(args.seed),
-        loss=args.loss,
-        window=args.window,
-        name=args.name or args.out.stem,
-    )
+    bar = _Bar("fit", not args.no_progress)
+    try:
+        res = fit_phenotype(
+            data,
+            base=args.base,
+            free=free,
+            n_starts=args.starts,
+            rng=np.random.default_rng(args.seed),
+            loss=args.loss,
+            window=args.window,
+            name=args.name or args.out.stem,
+            progress=bar,
+        )
+    finally:
+        bar.close()
     elapsed = time.perf_counter() - t0
     print(
         f"fit ({args.loss}, {args.starts} starts, {res.n_evaluations} evaluations): {elapsed:.1f} s"
@@ -122,8 +184,9 @@ def run(args: argparse.Namespace) -> int:
             "rt_mean_pred", "rt_q10_obs", "rt_q10_pred", "rt_q90_obs", "rt_q90_pred"]  # fmt: skip
     print(res.conditions[cols].to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     header = (
-        f"Written by drivermodel fit from {args.data} ({who}, {len(data)} trials, loss {args.loss} "
-        f"= {res.loss:.4f}, {args.starts} starts, seed {args.seed})."
+        f"Written by drivermodel fit from {args.data} ({who}, {len(data)} trials, free "
+        f"{','.join(free)}, loss {args.loss} = {res.loss:.4f}, {args.starts} starts, seed "
+        f"{args.seed})."
     )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(res.phenotype.to_toml(header), encoding="utf-8")
@@ -135,6 +198,8 @@ def _run_all(args: argparse.Namespace, free: tuple[str, ...]) -> int:
     from drivermodel.cognition.fitting import load_trials
     from drivermodel.cognition.participants import (
         cross_validate,
+        cv_by_condition,
+        cv_summary,
         fit_participants,
         spread_candidates,
         write_fits,
@@ -148,8 +213,13 @@ def _run_all(args: argparse.Namespace, free: tuple[str, ...]) -> int:
           f"excluded (RT <= 0, go RT > {args.max_go_rt:g} s)")  # fmt: skip
     kw = dict(base=args.base, free=free, n_starts=args.starts, seed=args.seed, loss=args.loss,
               window=args.window)  # fmt: skip
+    print(f"fitting {', '.join(free)} per participant ({args.loss}, {args.starts} starts)")
     t0 = time.perf_counter()
-    fits = fit_participants(data, **kw)
+    bar = _Bar("fit participants", not args.no_progress, len(subjects))
+    try:
+        fits = fit_participants(data, **kw, progress=bar)
+    finally:
+        bar.close()
     print(f"fitted {len(subjects)} participants ({args.loss}, {args.starts} starts each): "
           f"{time.perf_counter() - t0:.1f} s")  # fmt: skip
     fmt = {"float_format": lambda v: f"{v:.3f}"}
@@ -162,16 +232,28 @@ def _run_all(args: argparse.Namespace, free: tuple[str, ...]) -> int:
     cv = None
     if args.cv:
         t0 = time.perf_counter()
-        cv = cross_validate(data, **kw)
-        print(f"leave-one-participant-out ({time.perf_counter() - t0:.1f} s): p(go) RMSE per "
-              "condition, model fitted on the others vs the others' raw proportions")  # fmt: skip
-        print(cv[0][["subject", "n_trials", "rmse_model", "rmse_raw", "model_better"]]
-              .to_string(index=False, **fmt))  # fmt: skip
-        print(f"mean RMSE: model {cv[0]['rmse_model'].mean():.3f}, "
-              f"raw {cv[0]['rmse_raw'].mean():.3f}")  # fmt: skip
+        bar = _Bar("cross-validation", not args.no_progress, len(subjects))
+        try:
+            cv = cross_validate(data, **kw, progress=bar)
+        finally:
+            bar.close()
+        print(f"leave-one-participant-out ({time.perf_counter() - t0:.1f} s): RMSE over the "
+              "conditions of the left-out participant's p(go) and mean go RT [s], the model "
+              "fitted on the others vs the others' raw proportions and mean RTs")  # fmt: skip
+        cols = ["subject", "n_trials", "rmse_model", "rmse_raw", "model_better",
+                "rt_rmse_model", "rt_rmse_raw"]  # fmt: skip
+        print(cv[0][cols].to_string(index=False, **fmt))
+        print("per condition, over the left-out participants:")
+        print(cv_by_condition(cv[1]).to_string(index=False, **fmt))
+        v = cv_summary(cv[0])
+        print(f"mean p(go) RMSE: model {v['rmse_model']:.3f}, raw {v['rmse_raw']:.3f} "
+              f"(model better for {v['wins']} of {v['n']}); mean go RT RMSE: model "
+              f"{v['rt_rmse_model']:.3f} s, raw {v['rt_rmse_raw']:.3f} s")  # fmt: skip
+        print("criterion (the model predicts the left-out participants' p(go) better than the "
+              f"others' raw proportions): {'met' if v['met'] else 'NOT met'}")  # fmt: skip
     header = (
-        f"Written by drivermodel fit --participant all from {args.data} (loss {args.loss}, "
-        f"{args.starts} starts, seed {args.seed})."
+        f"Written by drivermodel fit --participant all from {args.data} (free {','.join(free)}, "
+        f"loss {args.loss}, {args.starts} starts, seed {args.seed})."
     )
     for path in write_fits(args.out, fits, header, cv):
         print(f"wrote {path}")

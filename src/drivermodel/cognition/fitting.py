@@ -20,6 +20,7 @@ phenotype's values and random points drawn from ``rng``); the best is kept.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -45,6 +46,14 @@ FIT_PARAMETERS: dict[str, tuple[str, float, float]] = {
     "sigma": ("ndt.sigma", 0.005, 0.3),  # [s]
 }
 DEFAULT_FREE = ("alpha", "beta", "theta", "b0", "k", "tta_crit", "mu", "sigma")
+#: the parameters fitted per participant: of the parameterisations tried on the 7-participant
+#: trials, the one whose leave-one-participant-out p(go) predictions beat the other
+#: participants' raw proportions most clearly (0.154 vs 0.161 mean RMSE, better for 6 of 7;
+#: all 8 free: 0.161 vs 0.161, 3 of 7; analysis/phenotype_candidates/README.md)
+PARTICIPANT_FREE = ("alpha", "theta", "b0", "mu")
+#: a fit's progress report: called after every loss evaluation with start (0-based), n_starts,
+#: evaluations (so far, all starts), iteration (of this start's optimiser), loss and best
+Progress = Callable[[dict[str, float]], None]
 # the grid solver's refinement for extreme drift, capped lower than for prediction: it only
 # matters far from any optimum (random starts), and a fit makes thousands of evaluations
 _FIT_MAX_SUBSTEPS = 3
@@ -77,7 +86,7 @@ def load_trials(
     path = Path(path)
     try:
         df = pd.read_csv(path)
-    except (OSError, pd.errors.ParserError, UnicodeDecodeError) as err:
+    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
         raise InputError(path, "", str(path), f"cannot read a CSV table ({err})") from None
     for col in ("RT", "tta_condition", "d_condition"):
         if col not in df.columns:
@@ -254,8 +263,10 @@ def fit_phenotype(
     contamination: float = 0.02,
     name: str = "fitted",
     maxiter: int = 200,
+    progress: Progress | None = None,
 ) -> FitResult:
-    """Fit the ``free`` parameters (names in FIT_PARAMETERS) of ``base`` to ``data``."""
+    """Fit the ``free`` parameters (names in FIT_PARAMETERS) of ``base`` to ``data``;
+    ``progress`` (if given) is told of every evaluation (see :data:`Progress`)."""
     if loss not in ("nll", "wls"):
         raise ValueError(f"loss must be 'nll' or 'wls', got {loss!r}")
     unknown = [p for p in free if p not in FIT_PARAMETERS]
@@ -278,13 +289,27 @@ def fit_phenotype(
     u0 = np.clip((np.array([values[k] for k in keys]) - lo) / (hi - lo), 0.0, 1.0)
     starts = [u0] + [rng.uniform(0.05, 0.95, size=len(free)) for _ in range(max(n_starts - 1, 0))]
     results = []
-    for u in starts:
+    state = {"start": 0, "n_starts": len(starts), "iteration": 0, "best": np.inf}
+
+    def loss_of(v: NDArray) -> float:
+        f = obj(phen(v))
+        state["best"] = min(state["best"], f)
+        if progress is not None:
+            progress(state | {"evaluations": obj.n_eval, "loss": f})
+        return f
+
+    def next_iteration(*_: object) -> None:
+        state["iteration"] += 1
+
+    for i, u in enumerate(starts):
+        state["start"], state["iteration"] = i, 0
         res = minimize(
-            lambda v: obj(phen(v)),
+            loss_of,
             u,
             method="L-BFGS-B",
             bounds=[(0.0, 1.0)] * len(free),
             options={"maxiter": maxiter, "eps": 1e-6},
+            callback=next_iteration,
         )
         results.append((res.x, float(res.fun)))
     best_u, best = min(results, key=lambda r: r[1])

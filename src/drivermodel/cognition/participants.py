@@ -6,7 +6,10 @@
 - :func:`cross_validate`: for each participant, the model fitted on all *other* participants
   predicts the left-out participant's p(go) per condition; its RMSE over the conditions is set
   against that of the other participants' raw pooled proportions (the model-free prediction
-  from the same data). The model earns its place where its RMSE is the lower.
+  from the same data). The model earns its place where its RMSE is the lower
+  (:func:`cv_summary`: in the mean over the left-out participants, and how many it wins).
+  With the 7-participant trials this holds for ``fitting.PARTICIPANT_FREE`` (alpha, theta, b0,
+  mu free): 0.154 vs 0.161, better for 6 of 7 (``tests/cognition/test_cognition_participants.py``).
 - :func:`write_fits` / :func:`read_fits`: one phenotype TOML per participant plus CSV tables
   in a folder, and back.
 - :func:`spread_candidates`: the participants at the ends of the spread (lowest and highest
@@ -24,6 +27,7 @@ import pandas as pd
 from drivermodel.cognition.fitting import (
     DEFAULT_FREE,
     FitResult,
+    Progress,
     TrialData,
     condition_table,
     fit_phenotype,
@@ -80,14 +84,16 @@ def fit_participants(
     seed: int = 0,
     loss: str = "nll",
     window: float = 2.5,
+    progress: Progress | None = None,
 ) -> ParticipantFits:
-    """Fit every participant of ``data``; participant i's starts draw from Generator([seed, i])."""
+    """Fit every participant of ``data``; participant i's starts draw from Generator([seed, i]).
+    ``progress`` is told of every evaluation, with ``subject`` (index) added."""
     phenotypes, rows, conds = {}, [], []
     for i, subj in enumerate(sorted(set(data.subject))):
         part = subset(data, data.subject == subj)
         res: FitResult = fit_phenotype(
             part, base, free, n_starts, np.random.default_rng([seed, i]), loss, window,
-            name=f"participant_{subj}",
+            name=f"participant_{subj}", progress=_tagged(progress, i),
         )  # fmt: skip
         phenotypes[subj] = res.phenotype
         cond = res.conditions[CONDITION_COLUMNS].assign(subject=subj)
@@ -101,19 +107,68 @@ def fit_participants(
     return ParticipantFits(phenotypes, pd.DataFrame(rows), pd.concat(conds, ignore_index=True))
 
 
+def _tagged(progress: Progress | None, i: int) -> Progress | None:
+    """``progress`` with the participant's index added to each report."""
+    if progress is None:
+        return None
+    return lambda state: progress(state | {"subject": i})
+
+
 def _mean_p_go(cond: pd.DataFrame) -> float:
     """The model's p(go) averaged over the participant's trials (weights: trials per condition)."""
     return float(np.average(cond["p_go_pred"], weights=cond["n"]))
 
 
 def raw_proportions(data: TrialData) -> pd.DataFrame:
-    """Pooled observed p(go) per (tta, distance) condition."""
+    """Pooled observed p(go) and mean go RT [s] per (tta, distance) condition."""
     df = pd.DataFrame({"tta": data.tta, "distance": data.distance, "go": data.go})
-    return (
-        df.groupby(["tta", "distance"], as_index=False)["go"]
-        .mean()
-        .rename(columns={"go": "p_go_raw"})
+    df["rt_go"] = np.where(data.go, data.rt, np.nan)
+    return df.groupby(["tta", "distance"], as_index=False).agg(
+        p_go_raw=("go", "mean"), rt_mean_raw=("rt_go", "mean")
     )
+
+
+def _rmse(pred: pd.Series, obs: pd.Series) -> float:
+    """RMSE over the rows where both are observed (NaN: a condition without go responses)."""
+    ok = pred.notna() & obs.notna()
+    return float(np.sqrt(np.mean((pred[ok] - obs[ok]) ** 2))) if ok.any() else np.nan
+
+
+def cv_summary(cv: pd.DataFrame) -> dict[str, float]:
+    """The cross-validation's verdict: mean p(go) RMSE over the left-out participants of the
+    model and of the raw proportions, how many participants the model predicts better
+    (``wins`` of ``n``), ``met`` (the model's mean RMSE is the lower), and the same means for
+    the mean go RT [s]."""
+    return {
+        "rmse_model": float(cv["rmse_model"].mean()),
+        "rmse_raw": float(cv["rmse_raw"].mean()),
+        "wins": int(cv["model_better"].sum()),
+        "n": len(cv),
+        "met": bool(cv["rmse_model"].mean() < cv["rmse_raw"].mean()),
+        "rt_rmse_model": float(cv["rt_rmse_model"].mean()),
+        "rt_rmse_raw": float(cv["rt_rmse_raw"].mean()),
+    }
+
+
+def cv_by_condition(cond: pd.DataFrame) -> pd.DataFrame:
+    """Per condition, over the left-out participants: observed vs model vs raw p(go) (means)
+    and the RMSEs of p(go) and of the mean go RT [s] of the model and of the raw baseline."""
+    rows = []
+    for (tta, dist), c in cond.groupby(["tta", "distance"]):
+        rows.append(
+            {
+                "tta": tta,
+                "distance": dist,
+                "p_go_obs": c["p_go_obs"].mean(),
+                "p_go_model": c["p_go_pred"].mean(),
+                "p_go_raw": c["p_go_raw"].mean(),
+                "rmse_model": _rmse(c["p_go_pred"], c["p_go_obs"]),
+                "rmse_raw": _rmse(c["p_go_raw"], c["p_go_obs"]),
+                "rt_rmse_model": _rmse(c["rt_mean_pred"], c["rt_mean_obs"]),
+                "rt_rmse_raw": _rmse(c["rt_mean_raw"], c["rt_mean_obs"]),
+            }
+        )
+    return pd.DataFrame(rows)
 
 
 def cross_validate(
@@ -124,12 +179,15 @@ def cross_validate(
     seed: int = 0,
     loss: str = "nll",
     window: float = 2.5,
+    progress: Progress | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Leave-one-participant-out: (per left-out participant RMSEs, per condition predictions).
 
     Per participant: ``rmse_model`` of the model fitted on the others and ``rmse_raw`` of the
     others' raw pooled proportions, both against the left-out participant's observed p(go)
-    over the conditions it has; ``model_better`` where rmse_model < rmse_raw.
+    over the conditions it has; ``model_better`` where rmse_model < rmse_raw; and the same for
+    the mean go RT [s] (``rt_rmse_model``, ``rt_rmse_raw``: the others' pooled mean go RT),
+    over the conditions where the left-out participant went at least once.
     """
     rows, conds = [], []
     for i, subj in enumerate(sorted(set(data.subject))):
@@ -137,7 +195,7 @@ def cross_validate(
         others = subset(data, data.subject != subj)
         res = fit_phenotype(
             others, base, free, n_starts, np.random.default_rng([seed, 1000 + i]), loss, window,
-            name=f"without_{subj}",
+            name=f"without_{subj}", progress=_tagged(progress, i),
         )  # fmt: skip
         cond = condition_table(res.phenotype, left_out, window)[CONDITION_COLUMNS]
         cond = cond.merge(raw_proportions(others), on=["tta", "distance"], how="left")
@@ -152,6 +210,8 @@ def cross_validate(
                 "rmse_model": rmse_model,
                 "rmse_raw": rmse_raw,
                 "model_better": rmse_model < rmse_raw,
+                "rt_rmse_model": _rmse(cond["rt_mean_pred"], cond["rt_mean_obs"]),
+                "rt_rmse_raw": _rmse(cond["rt_mean_raw"], cond["rt_mean_obs"]),
             }
             | {f"fit_{k}": v for k, v in res.parameters.items()}
         )
@@ -175,8 +235,8 @@ def write_fits(
     cv: tuple[pd.DataFrame, pd.DataFrame] | None = None,
 ) -> list[Path]:
     """Write ``participant_<id>.toml`` per participant, ``participants.csv`` (parameters and fit
-    quality), ``conditions.csv``, ``spread.csv``, and with ``cv`` ``cv.csv`` and
-    ``cv_conditions.csv``; returns the paths written."""
+    quality), ``conditions.csv``, ``spread.csv``, and with ``cv`` ``cv.csv``,
+    ``cv_conditions.csv`` and ``cv_by_condition.csv``; returns the paths written."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     written = []
@@ -191,6 +251,7 @@ def write_fits(
     }
     if cv is not None:
         tables["cv.csv"], tables["cv_conditions.csv"] = cv
+        tables["cv_by_condition.csv"] = cv_by_condition(cv[1])
     for name, table in tables.items():
         table.to_csv(folder / name, index=False)
         written.append(folder / name)
