@@ -58,8 +58,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--free",
         default=None,
-        help=f"comma-separated parameters to fit, of {list(FIT_PARAMETERS)}; default: all of "
-        f"them for the group, {','.join(PARTICIPANT_FREE)} per participant (the "
+        help="comma-separated parameters to fit, of those the --base phenotype's components "
+        f"declare fittable (the published model's: {list(FIT_PARAMETERS)}); default: all of "
+        f"those for the group, {','.join(PARTICIPANT_FREE)} per participant (the "
         "parameterisation that passes the leave-one-participant-out check)",
     )
     p.add_argument(
@@ -124,21 +125,24 @@ def _default_out(data: Path, folder: bool) -> Path:
 
 def run(args: argparse.Namespace) -> int:
     from drivermodel.cognition.fitting import (
-        DEFAULT_FREE,
-        FIT_PARAMETERS,
         PARTICIPANT_FREE,
         fit_phenotype,
+        fittable_of,
         load_trials,
     )
+    from drivermodel.cognition.phenotypes import get_phenotype
 
-    if args.free is None:
-        args.free = ",".join(DEFAULT_FREE if args.participant is None else PARTICIPANT_FREE)
+    base = get_phenotype(args.base).model
+    table, known = fittable_of(base), list(base.fittable())
+    if args.free is None:  # all the base declares for the group, PARTICIPANT_FREE per participant
+        per = args.participant is not None and all(p in table for p in PARTICIPANT_FREE)
+        args.free = ",".join(PARTICIPANT_FREE if per else known)
     if args.out is None:
         args.out = _default_out(args.data, args.participant == "all")
     free = tuple(s.strip() for s in args.free.split(",") if s.strip())
     for name in free:
-        if name not in FIT_PARAMETERS:
-            raise InputError(None, "--free", name, f"expected names from {list(FIT_PARAMETERS)}")
+        if name not in table:
+            raise InputError(None, "--free", name, f"expected names from {known}")
     if args.starts < 1:
         raise InputError(None, "--starts", args.starts, "expected an integer >= 1")
     if not args.window > args.max_go_rt > 0:

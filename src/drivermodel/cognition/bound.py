@@ -13,11 +13,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from drivermodel.cognition._validate import check
+from drivermodel.cognition.registry import Component
 
 
 @dataclass(frozen=True)
-class BoundFixed:
+class BoundFixed(Component, slot="bound", kind="fixed"):
     """b(t) = b."""
+
+    fittable = {"b": (0.1, 3.0)}  # [-]
 
     b: float = 1.0  # [-]
 
@@ -32,11 +35,13 @@ class BoundFixed:
 
 
 @dataclass(frozen=True)
-class BoundCollapsingTTA:
+class BoundCollapsingTTA(Component, slot="bound", kind="collapsing_tta"):
     """b(t) = b0 / (1 + exp(-k (TTA(t) - tta_crit))): Zgonnikov, Abbink & Markkula (2022).
 
     With k = 0 this is the fixed bound b0/2.
     """
+
+    fittable = {"b0": (0.3, 3.0), "k": (0.0, 2.0), "tta_crit": (2.0, 8.0)}  # [-, 1/s, s]
 
     b0: float = 0.90  # [-] bound at large TTA
     k: float = 0.29  # [1/s] steepness of the collapse
@@ -63,8 +68,10 @@ class BoundCollapsingTTA:
 
 
 @dataclass(frozen=True)
-class BoundCollapsingLinear:
+class BoundCollapsingLinear(Component, slot="bound", kind="collapsing_linear"):
     """b(t) = max(b0 - rate t, b_min)."""
+
+    fittable = {"b0": (0.3, 3.0), "rate": (0.0, 2.0)}  # [-, 1/s]
 
     b0: float = 1.0  # [-] bound at t = 0
     rate: float = 0.2  # [1/s] collapse rate
@@ -82,10 +89,3 @@ class BoundCollapsingLinear:
     def height_array(self, t: ArrayLike, tta: ArrayLike) -> NDArray:
         b = np.maximum(self.b0 - self.rate * np.asarray(t, dtype=float), self.b_min)
         return np.broadcast_to(b, np.broadcast(t, tta).shape)
-
-
-BOUNDS: dict[str, type] = {
-    "fixed": BoundFixed,
-    "collapsing_tta": BoundCollapsingTTA,
-    "collapsing_linear": BoundCollapsingLinear,
-}

@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from drivermodel.cognition._validate import check
 from drivermodel.cognition.evidence import GapEvidence
+from drivermodel.cognition.registry import Component
 
 
 class _AlwaysAttending:
@@ -36,8 +37,10 @@ class _AlwaysAttending:
 
 
 @dataclass(frozen=True)
-class DriftConstant(_AlwaysAttending):
+class DriftConstant(_AlwaysAttending, Component, slot="drift", kind="constant"):
     """A(t) = drift, whatever the gap."""
+
+    fittable = {"drift": (-20.0, 20.0)}  # [1/s]
 
     drift: float = 0.0  # [1/s]
 
@@ -55,12 +58,14 @@ class DriftConstant(_AlwaysAttending):
 
 
 @dataclass(frozen=True)
-class DriftGap(_AlwaysAttending):
+class DriftGap(_AlwaysAttending, Component, slot="drift", kind="gap"):
     """A(t) = alpha (TTA(t) + beta d(t) - theta): Zgonnikov, Abbink & Markkula (2022).
 
     The generalised gap TTA + beta d saturates at ``gap_cap`` (so "no road user", inf, gives a
     finite drift); at an all-way stop with the right of way, ``row_gap`` seconds are added.
     """
+
+    fittable = {"alpha": (0.1, 5.0), "beta": (0.0, 1.0), "theta": (4.0, 20.0)}  # [1/s^2, s/m, s]
 
     alpha: float = 1.14  # [1/s^2] evidence gain per second of gap
     beta: float = 0.042  # [s/m] weight of distance relative to TTA
@@ -89,7 +94,7 @@ class DriftGap(_AlwaysAttending):
 
 
 @dataclass(frozen=True)
-class DriftAttentionGated(DriftGap):
+class DriftAttentionGated(DriftGap, kind="attention_gated"):
     """Gap evidence sampled only while the driver looks at the road.
 
     Attention lapses start at rate ``lapse_rate`` and last an exponentially distributed time of
@@ -109,6 +114,8 @@ class DriftAttentionGated(DriftGap):
     Exponential durations make (x, attending) a Markov process, which the grid solver integrates
     exactly in the two states.
     """
+
+    fittable = DriftGap.fittable | {"lapse_rate": (0.0, 5.0), "lapse_duration": (0.05, 10.0)}
 
     lapse_rate: float = 0.5  # [1/s] rate at which lapses start while attending
     lapse_duration: float = 0.8  # [s] mean duration of a lapse
@@ -137,10 +144,3 @@ class DriftAttentionGated(DriftGap):
         stationary value, rate x duration / (1 + rate x duration), if the driver was already
         busy with something else when the decision began)."""
         return self.start_lapsed if self.lapse_rate > 0 else 0.0
-
-
-DRIFTS: dict[str, type] = {
-    "constant": DriftConstant,
-    "gap": DriftGap,
-    "attention_gated": DriftAttentionGated,
-}

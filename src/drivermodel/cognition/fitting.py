@@ -31,20 +31,14 @@ from scipy.optimize import minimize
 
 from drivermodel.cognition.fokker_planck import solve_fpt
 from drivermodel.cognition.gap_acceptance import QUANTILES, go_rt_mass, rt_summary
+from drivermodel.cognition.model import DecisionModel
 from drivermodel.cognition.phenotypes import Phenotype, get_phenotype
 from drivermodel.errors import InputError
 
-#: fittable parameters: name -> (slot.field, lower bound, upper bound)
-FIT_PARAMETERS: dict[str, tuple[str, float, float]] = {
-    "alpha": ("drift.alpha", 0.1, 5.0),  # [1/s^2]
-    "beta": ("drift.beta", 0.0, 1.0),  # [s/m]
-    "theta": ("drift.theta", 4.0, 20.0),  # [s]
-    "b0": ("bound.b0", 0.3, 3.0),  # [-]
-    "k": ("bound.k", 0.0, 2.0),  # [1/s]
-    "tta_crit": ("bound.tta_crit", 2.0, 8.0),  # [s]
-    "mu": ("ndt.mu", 0.05, 1.0),  # [s]
-    "sigma": ("ndt.sigma", 0.005, 0.3),  # [s]
-}
+#: fittable parameters of the default (published) model: name -> (slot.field, lower, upper),
+#: as its components declare them (``DecisionModel.fittable``; a phenotype with other
+#: components offers theirs)
+FIT_PARAMETERS: dict[str, tuple[str, float, float]] = DecisionModel().fittable()
 DEFAULT_FREE = ("alpha", "beta", "theta", "b0", "k", "tta_crit", "mu", "sigma")
 #: the parameters fitted per participant: of the parameterisations tried on the 7-participant
 #: trials, the one whose leave-one-participant-out p(go) predictions beat the other
@@ -59,6 +53,12 @@ Progress = Callable[[dict[str, float]], None]
 _FIT_MAX_SUBSTEPS = 3
 _WLS_Q = (0.1, 0.3, 0.5, 0.7, 0.9)
 _WLS_W = np.array([2.0, 2.0, 1.0, 1.0, 0.5])
+
+
+def fittable_of(model: DecisionModel) -> dict[str, tuple[str, float, float]]:
+    """``model.fittable()``, each parameter also under its "slot.field" name."""
+    table = model.fittable()
+    return table | {key: (key, lo, hi) for key, lo, hi in table.values()}
 
 
 @dataclass(frozen=True)
@@ -265,20 +265,24 @@ def fit_phenotype(
     maxiter: int = 200,
     progress: Progress | None = None,
 ) -> FitResult:
-    """Fit the ``free`` parameters (names in FIT_PARAMETERS) of ``base`` to ``data``;
+    """Fit the ``free`` parameters of ``base`` to ``data`` (names or "slot.field" of those its
+    components declare fittable, ``base.model.fittable()``);
     ``progress`` (if given) is told of every evaluation (see :data:`Progress`)."""
     if loss not in ("nll", "wls"):
         raise ValueError(f"loss must be 'nll' or 'wls', got {loss!r}")
-    unknown = [p for p in free if p not in FIT_PARAMETERS]
+    base_ph = get_phenotype(base)
+    table = fittable_of(base_ph.model)
+    unknown = [p for p in free if p not in table]
     if unknown:
-        raise ValueError(f"unknown parameters {unknown}; fittable: {list(FIT_PARAMETERS)}")
+        raise ValueError(
+            f"unknown parameters {unknown}; fittable: {list(base_ph.model.fittable())}"
+        )
     if len(data) == 0:
         raise ValueError("no trials to fit")
     rng = np.random.default_rng(0) if rng is None else rng
-    base_ph = get_phenotype(base)
-    keys = [FIT_PARAMETERS[p][0] for p in free]
-    lo = np.array([FIT_PARAMETERS[p][1] for p in free])
-    hi = np.array([FIT_PARAMETERS[p][2] for p in free])
+    keys = [table[p][0] for p in free]
+    lo = np.array([table[p][1] for p in free])
+    hi = np.array([table[p][2] for p in free])
     values = base_ph.parameters()
     obj = _Objective(data, loss, window, dt, n_cells, contamination)
 

@@ -2,7 +2,8 @@
 
 dx = (A(t) + external) dt + c(t) dW between -b(t) ("wait") and +b(t) ("go") (eq 1), x(0) from
 the start component; the response follows the crossing after a non-decision time. Each slot
-has one small contract (the Protocols below) and registered variants named <Concept><Variant>.
+has one small contract (the Protocols below) and variants named <Concept><Variant>, which
+register themselves with their slot, name and fittable bounds (:mod:`registry`).
 """
 
 from __future__ import annotations
@@ -13,12 +14,15 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from drivermodel.cognition.bound import BOUNDS, BoundCollapsingTTA
-from drivermodel.cognition.drift import DRIFTS, DriftGap
+from drivermodel.cognition.bound import BoundCollapsingTTA
+from drivermodel.cognition.drift import DriftGap
 from drivermodel.cognition.evidence import GapEvidence
-from drivermodel.cognition.ndt import NDTS, NdtGaussian
-from drivermodel.cognition.noise import NOISES, NoiseConstant
-from drivermodel.cognition.start import STARTS, StartFixed
+from drivermodel.cognition.ndt import NdtGaussian
+from drivermodel.cognition.noise import NoiseConstant
+from drivermodel.cognition.registry import REGISTRIES, SLOTS, component_kind
+from drivermodel.cognition.start import StartFixed
+
+__all__ = ["REGISTRIES", "SLOTS", "DecisionModel", "component_kind"]
 
 
 class Drift(Protocol):
@@ -53,24 +57,6 @@ class Noise(Protocol):
     def sigma_array(self, t: ArrayLike) -> NDArray: ...
 
 
-#: component slot -> registry of its variants
-REGISTRIES: dict[str, dict[str, type]] = {
-    "drift": DRIFTS,
-    "bound": BOUNDS,
-    "start": STARTS,
-    "ndt": NDTS,
-    "noise": NOISES,
-}
-
-
-def component_kind(slot: str, component: object) -> str:
-    """The registry name of a component (e.g. ``"gap"`` for a DriftGap in slot drift)."""
-    for name, cls in REGISTRIES[slot].items():
-        if type(component) is cls:
-            return name
-    raise TypeError(f"{type(component).__name__} is not a registered {slot} component")
-
-
 @dataclass(frozen=True)
 class DecisionModel:
     """A DDM from components; the defaults are the published group fit (Zgonnikov et al. 2022)."""
@@ -84,3 +70,20 @@ class DecisionModel:
     def __post_init__(self) -> None:
         for slot in REGISTRIES:
             component_kind(slot, getattr(self, slot))  # raises for an unregistered type
+
+    def fittable(self) -> dict[str, tuple[str, float, float]]:
+        """The parameters a fit may vary, as its components declare them (``fittable``):
+        name -> ("slot.field", lower, upper). The name is the field's where no other slot of
+        this model declares the same field, else "slot.field"."""
+        found = [
+            (slot, name, lo, hi)
+            for slot in SLOTS
+            for name, (lo, hi) in type(getattr(self, slot)).fittable.items()
+        ]
+        count: dict[str, int] = {}
+        for _, name, _, _ in found:
+            count[name] = count.get(name, 0) + 1
+        return {
+            (name if count[name] == 1 else f"{slot}.{name}"): (f"{slot}.{name}", lo, hi)
+            for slot, name, lo, hi in found
+        }

@@ -15,11 +15,14 @@ from numpy.typing import NDArray
 from scipy.special import ndtr
 
 from drivermodel.cognition._validate import check
+from drivermodel.cognition.registry import Component
 
 
 @dataclass(frozen=True)
-class NdtFixed:
+class NdtFixed(Component, slot="ndt", kind="fixed"):
     """A fixed delay."""
+
+    fittable = {"t_nd": (0.05, 1.0)}  # [s]
 
     t_nd: float = 0.3  # [s]
 
@@ -45,8 +48,10 @@ class NdtFixed:
 
 
 @dataclass(frozen=True)
-class NdtGaussian:
+class NdtGaussian(Component, slot="ndt", kind="gaussian"):
     """Delay ~ N(mu, sigma^2) (Zgonnikov, Abbink & Markkula 2022)."""
+
+    fittable = {"mu": (0.05, 1.0), "sigma": (0.005, 0.3)}  # [s]
 
     mu: float = 0.365  # [s] mean
     sigma: float = 0.057  # [s] standard deviation, > 0
@@ -66,6 +71,3 @@ class NdtGaussian:
         cdf = ndtr((edges - self.mu) / self.sigma)
         cdf[0] = 0.0  # negative delays count as none
         return np.diff(cdf)
-
-
-NDTS: dict[str, type] = {"fixed": NdtFixed, "gaussian": NdtGaussian}

@@ -13,11 +13,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from drivermodel.cognition._validate import check
 from drivermodel.cognition.evidence import GapEvidence
+from drivermodel.cognition.registry import Component
 
 
 @dataclass(frozen=True)
-class NoiseConstant:
-    """c(t) = c."""
+class NoiseConstant(Component, slot="noise", kind="constant"):
+    """c(t) = c. Not fittable by default: c sets the scale of the decision variable (fixed at 1
+    in the published fit); declare it in ``fittable`` of a subclass to fit it."""
 
     c: float = 1.0  # [1/sqrt(s)]
 
@@ -29,6 +31,3 @@ class NoiseConstant:
 
     def sigma_array(self, t: ArrayLike) -> NDArray:
         return np.broadcast_to(np.float64(self.c), np.shape(t))
-
-
-NOISES: dict[str, type] = {"constant": NoiseConstant}

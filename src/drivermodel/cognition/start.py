@@ -14,10 +14,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from drivermodel.cognition._validate import check
+from drivermodel.cognition.registry import Component
 
 
 @dataclass(frozen=True)
-class StartFixed:
+class StartFixed(Component, slot="start", kind="fixed"):
     """x(0) = x0 (absolute, must lie between the bounds)."""
 
     x0: float = 0.0  # [-]
@@ -38,8 +39,10 @@ class StartFixed:
 
 
 @dataclass(frozen=True)
-class StartBiased:
+class StartBiased(Component, slot="start", kind="biased"):
     """x(0) = bias * b(0): a start point a fixed fraction of the way to the go bound."""
+
+    fittable = {"bias": (-0.9, 0.9)}  # [-]
 
     bias: float = 0.0  # [-] in (-1, 1); > 0 toward "go"
 
@@ -58,7 +61,7 @@ class StartBiased:
 
 
 @dataclass(frozen=True)
-class StartVariable:
+class StartVariable(Component, slot="start", kind="variable"):
     """x(0) ~ Uniform(b(0) (bias - width/2), b(0) (bias + width/2)) (Ratcliff's s_z)."""
 
     bias: float = 0.0  # [-] centre, as a fraction of b(0)
@@ -78,6 +81,3 @@ class StartVariable:
     def relative_range(self, b: NDArray) -> tuple[NDArray, NDArray]:
         lo = np.full(np.shape(b), self.bias - self.width / 2)
         return lo, lo + self.width
-
-
-STARTS: dict[str, type] = {"fixed": StartFixed, "biased": StartBiased, "variable": StartVariable}
