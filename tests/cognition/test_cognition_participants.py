@@ -180,8 +180,8 @@ def test_leave_one_participant_out_beats_the_raw_proportions() -> None:
     v = cv_summary(cv)
     assert v["met"] and v["rmse_model"] < v["rmse_raw"] - 0.005, v
     assert v["wins"] >= 6, cv
-    # the RT side of the fit quality is reported: the model's mean go RT, out of sample, is
-    # within 0.2 s RMSE of the left-out participants' (the raw mean RTs do about as well)
-    assert v["rt_rmse_model"] < 0.2, v
+    # the RT side: out of sample the model's mean go RT is closer to the left-out participants'
+    # than the others' pooled mean go RT (measured 0.138 vs 0.153 s RMSE)
+    assert v["rt_rmse_model"] < v["rt_rmse_raw"], v
     by_cond = cv_by_condition(cond)
     assert len(by_cond) == 9 and by_cond["rmse_model"].notna().all()

@@ -1,8 +1,10 @@
 """Phenotype registry, TOML files, overrides and input errors."""
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from drivermodel.cognition import (
@@ -108,3 +110,25 @@ def test_missing_slots_take_published_defaults(tmp_path):
     path.write_text('name = "min"\n[bound]\ntype = "fixed"\nb = 0.8\n')
     ph = load_phenotype(path)
     assert ph.model == dataclasses.replace(DecisionModel(), bound=ph.model.bound)
+
+
+@pytest.mark.parametrize(("name", "subject"), [("conservative", "616"), ("aggressive", "525")])
+def test_fitted_phenotypes_are_the_ends_of_the_participant_fits(name, subject):
+    """Issue 14: ``<name>_fitted`` holds participant <subject>'s 3-parameter fit (alpha, theta,
+    b0), as written by ``drivermodel fit --participant all`` in
+    analysis/phenotype_candidates/participants_3free, to the 5 digits the file keeps; the
+    other parameters are the published group values."""
+    folder = Path(__file__).parents[2] / "analysis" / "phenotype_candidates" / "participants_3free"
+    fit = pd.read_csv(folder / "participants.csv", dtype={"subject": str}).set_index("subject")
+    ends = fit["p_go_pred"].idxmin(), fit["p_go_pred"].idxmax()
+    assert subject == (ends[0] if name == "conservative" else ends[1])
+    got = get_phenotype(f"{name}_fitted").parameters()
+    for par, key in (("alpha", "drift.alpha"), ("theta", "drift.theta"), ("b0", "bound.b0")):
+        assert got[key] == pytest.approx(fit.loc[subject, par], rel=5e-5), par
+    group = get_phenotype("neutral").parameters()
+    assert {
+        k: v for k, v in got.items() if k not in ("drift.alpha", "drift.theta", "bound.b0")
+    } == {k: v for k, v in group.items() if k not in ("drift.alpha", "drift.theta", "bound.b0")}
+    assert load_phenotype(folder / f"participant_{subject}.toml").parameters() == pytest.approx(
+        got, rel=5e-5
+    )

@@ -63,10 +63,15 @@ def test_neutral_waits_less_than_conservative(runs) -> None:
     assert np.mean(_wait(runs["neutral-weak"])) < np.mean(_wait(runs["conservative-weak"]))
 
 
-def test_distracted_stalls_or_waits_2s_longer_than_neutral(runs) -> None:
-    stall = np.mean(_values(runs["distracted-weak"], "stall_after_turn"))
+def test_distracted_stalls_in_a_fifth_of_the_runs_neutral_in_none(runs) -> None:
+    """Issue 14: the distracted driver stalls at the stop (no go within 10 s of its turn,
+    ``stall_after_turn``) in >= 20 % of the 20 runs; the neutral driver never does."""
+    stall_d = _values(runs["distracted-weak"], "stall_after_turn")
+    stall_n = _values(runs["neutral-weak"], "stall_after_turn")
+    assert np.mean(stall_d) >= 0.2, stall_d
+    assert np.sum(stall_n) == 0, stall_n
     extra = np.mean(_wait(runs["distracted-weak"])) - np.mean(_wait(runs["neutral-weak"]))
-    assert stall >= 0.2 or extra >= 2.0, (stall, extra)
+    assert extra >= 2.0, extra  # and it waits longer on average
 
 
 def test_aggressive_goes_out_of_turn_more_often_than_conservative(runs) -> None:

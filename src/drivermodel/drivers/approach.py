@@ -52,7 +52,7 @@ class StopStyle:
     approach_speed: float = 11.1  # [m/s] desired speed on the approach (40 km/h)
     stop_speed: float = 0.0  # [m/s] speed at the line: 0 a full stop, > 0 a rolling stop
     min_stop_time: float = 1.0  # [s] from a full stop at the line to the start of the decision
-    yield_credit: float = 6.0  # [s] added to the gap of a road user that yields to the ego
+    yield_credit: float = 8.0  # [s] added to the gap of a road user that yields to the ego
     start_caution: float = 1.0  # [-] standard deviations taken off a forecast start
 
     def __post_init__(self) -> None:
@@ -69,7 +69,13 @@ class StopStyle:
 
 
 #: per decision phenotype (illustrative, see the module docstring): the neutral driver stops
-#: fully for 1 s and expects a road user behind it in the order to wait; the conservative one
+#: fully for 1 s and expects a road user behind it in the order to wait. Its credit makes that
+#: so for its own decision model: a road user standing at its line next to the conflict zone is
+#: forecast to start within about 0.8 s (its reaction time, one SD early), so with the right
+#: of way the neutral drift alpha (0.8 s + credit + row_gap 2 s - theta 9.89 s) is positive
+#: only for a credit above ~7.1 s; 8 s gives +1 /s. (At 6 s it was -1.2 /s: the neutral driver
+#: waited for a road user that waited for it until the courtesy timeout gave that one the turn,
+#: and stalled in 2 of 20 four-way-stop runs.) The conservative one
 #: waits for a clear junction (little credit for yielding road users, a forecast start taken
 #: 2 SD early); the aggressive one rolls through at 2.5 m/s, trusts the others to wait and
 #: takes forecasts at face value. Every style waits 1 s when it does come to a full stop.
@@ -81,6 +87,8 @@ STOP_STYLES: dict[str, StopStyle] = {
     ),
     "distracted": StopStyle(),
 }
+# the fitted decision phenotypes (cognition/phenotypes/*_fitted.toml) drive like their namesakes
+STOP_STYLES |= {f"{name}_fitted": STOP_STYLES[name] for name in ("conservative", "aggressive")}
 
 
 def judge_gap(
