@@ -1,11 +1,12 @@
 """Drift components: the rate A(t) [1/s] at which evidence for "go" accumulates.
 
-Contract: ``rate(t, ev) -> float`` for one step (plain floats, no numpy), and
-``rate_array(t, tta, distance) -> ndarray`` for the grid solver and batched simulator (arrays
-broadcast; conditions x time). Attention gating is a two-state Markov chain
-(attending <-> lapsed) whose switching rates a component exposes through ``lapse_rates()``,
-and the factor on the noise during a lapse through ``lapse_noise_factor()``; the stepper and
-the solvers apply them, so the rate methods return the attending value.
+Contract: ``rate(t, ev) -> float`` for one step, and ``rate_array(t, tta, distance,
+right_of_way=False) -> ndarray`` for the grid solver and batched simulator (arrays broadcast;
+conditions x time). Both evaluate one formula (``rate`` is ``rate_array`` at one point), so the
+stepper, the grid solver and the fits see the same drift. Attention gating is a two-state
+Markov chain (attending <-> lapsed) whose switching rates a component exposes through
+``lapse_rates()``, and the factor on the noise during a lapse through ``lapse_noise_factor()``;
+the stepper and the solvers apply them, so the rate methods return the attending value.
 The external additive input (body -> cognition coupling) is an argument of the stepper.
 """
 
@@ -19,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from drivermodel.cognition._validate import check
 from drivermodel.cognition.evidence import GapEvidence
+from drivermodel.cognition.registry import Component
 
 
 class _AlwaysAttending:
@@ -35,8 +37,10 @@ class _AlwaysAttending:
 
 
 @dataclass(frozen=True)
-class DriftConstant(_AlwaysAttending):
+class DriftConstant(_AlwaysAttending, Component, slot="drift", kind="constant"):
     """A(t) = drift, whatever the gap."""
+
+    fittable = {"drift": (-20.0, 20.0)}  # [1/s]
 
     drift: float = 0.0  # [1/s]
 
@@ -44,19 +48,24 @@ class DriftConstant(_AlwaysAttending):
         check(self, "drift", math.isfinite(self.drift), "expected a finite number [1/s]")
 
     def rate(self, t: float, ev: GapEvidence) -> float:
-        return self.drift
+        return float(self.rate_array(t, ev.tta, ev.distance, ev.right_of_way))
 
-    def rate_array(self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike) -> NDArray:
-        return np.broadcast_to(np.float64(self.drift), np.broadcast(t, tta, distance).shape)
+    def rate_array(
+        self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike, right_of_way: ArrayLike = False
+    ) -> NDArray:
+        shape = np.broadcast(t, tta, distance, right_of_way).shape
+        return np.broadcast_to(np.float64(self.drift), shape)
 
 
 @dataclass(frozen=True)
-class DriftGap(_AlwaysAttending):
+class DriftGap(_AlwaysAttending, Component, slot="drift", kind="gap"):
     """A(t) = alpha (TTA(t) + beta d(t) - theta): Zgonnikov, Abbink & Markkula (2022).
 
     The generalised gap TTA + beta d saturates at ``gap_cap`` (so "no road user", inf, gives a
     finite drift); at an all-way stop with the right of way, ``row_gap`` seconds are added.
     """
+
+    fittable = {"alpha": (0.1, 5.0), "beta": (0.0, 1.0), "theta": (4.0, 20.0)}  # [1/s^2, s/m, s]
 
     alpha: float = 1.14  # [1/s^2] evidence gain per second of gap
     beta: float = 0.042  # [s/m] weight of distance relative to TTA
@@ -71,23 +80,21 @@ class DriftGap(_AlwaysAttending):
         check(self, "gap_cap", self.gap_cap > 0, "expected a number > 0 [s]")
         check(self, "row_gap", math.isfinite(self.row_gap), "expected a finite number [s]")
 
-    def _gap(self, tta: float, distance: float) -> float:
-        g = tta + self.beta * distance
-        return self.gap_cap if g > self.gap_cap else g
-
     def rate(self, t: float, ev: GapEvidence) -> float:
-        g = self._gap(ev.tta, ev.distance)
-        if ev.right_of_way:
-            g += self.row_gap
-        return self.alpha * (g - self.theta)
+        return float(self.rate_array(t, ev.tta, ev.distance, ev.right_of_way))
 
-    def rate_array(self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike) -> NDArray:
+    def rate_array(
+        self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike, right_of_way: ArrayLike = False
+    ) -> NDArray:
+        """alpha (min(TTA + beta d, gap_cap) + row_gap [right of way] - theta), broadcast."""
         g = np.minimum(np.asarray(tta) + self.beta * np.asarray(distance), self.gap_cap)
-        return np.broadcast_to(self.alpha * (g - self.theta), np.broadcast(t, tta, distance).shape)
+        g = g + self.row_gap * np.asarray(right_of_way, dtype=float)
+        shape = np.broadcast(t, tta, distance, right_of_way).shape
+        return np.broadcast_to(self.alpha * (g - self.theta), shape)
 
 
 @dataclass(frozen=True)
-class DriftAttentionGated(DriftGap):
+class DriftAttentionGated(DriftGap, kind="attention_gated"):
     """Gap evidence sampled only while the driver looks at the road.
 
     Attention lapses start at rate ``lapse_rate`` and last an exponentially distributed time of
@@ -107,6 +114,8 @@ class DriftAttentionGated(DriftGap):
     Exponential durations make (x, attending) a Markov process, which the grid solver integrates
     exactly in the two states.
     """
+
+    fittable = DriftGap.fittable | {"lapse_rate": (0.0, 5.0), "lapse_duration": (0.05, 10.0)}
 
     lapse_rate: float = 0.5  # [1/s] rate at which lapses start while attending
     lapse_duration: float = 0.8  # [s] mean duration of a lapse
@@ -135,10 +144,3 @@ class DriftAttentionGated(DriftGap):
         stationary value, rate x duration / (1 + rate x duration), if the driver was already
         busy with something else when the decision began)."""
         return self.start_lapsed if self.lapse_rate > 0 else 0.0
-
-
-DRIFTS: dict[str, type] = {
-    "constant": DriftConstant,
-    "gap": DriftGap,
-    "attention_gated": DriftAttentionGated,
-}

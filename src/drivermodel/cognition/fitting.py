@@ -20,6 +20,7 @@ phenotype's values and random points drawn from ``rng``); the best is kept.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -30,26 +31,34 @@ from scipy.optimize import minimize
 
 from drivermodel.cognition.fokker_planck import solve_fpt
 from drivermodel.cognition.gap_acceptance import QUANTILES, go_rt_mass, rt_summary
+from drivermodel.cognition.model import DecisionModel
 from drivermodel.cognition.phenotypes import Phenotype, get_phenotype
 from drivermodel.errors import InputError
 
-#: fittable parameters: name -> (slot.field, lower bound, upper bound)
-FIT_PARAMETERS: dict[str, tuple[str, float, float]] = {
-    "alpha": ("drift.alpha", 0.1, 5.0),  # [1/s^2]
-    "beta": ("drift.beta", 0.0, 1.0),  # [s/m]
-    "theta": ("drift.theta", 4.0, 20.0),  # [s]
-    "b0": ("bound.b0", 0.3, 3.0),  # [-]
-    "k": ("bound.k", 0.0, 2.0),  # [1/s]
-    "tta_crit": ("bound.tta_crit", 2.0, 8.0),  # [s]
-    "mu": ("ndt.mu", 0.05, 1.0),  # [s]
-    "sigma": ("ndt.sigma", 0.005, 0.3),  # [s]
-}
+#: fittable parameters of the default (published) model: name -> (slot.field, lower, upper),
+#: as its components declare them (``DecisionModel.fittable``; a phenotype with other
+#: components offers theirs)
+FIT_PARAMETERS: dict[str, tuple[str, float, float]] = DecisionModel().fittable()
 DEFAULT_FREE = ("alpha", "beta", "theta", "b0", "k", "tta_crit", "mu", "sigma")
+#: the parameters fitted per participant: of the parameterisations tried on the 7-participant
+#: trials, the one whose leave-one-participant-out p(go) predictions beat the other
+#: participants' raw proportions most clearly (0.154 vs 0.161 mean RMSE, better for 6 of 7;
+#: all 8 free: 0.161 vs 0.161, 3 of 7; analysis/phenotype_candidates/README.md)
+PARTICIPANT_FREE = ("alpha", "theta", "b0", "mu")
+#: a fit's progress report: called after every loss evaluation with start (0-based), n_starts,
+#: evaluations (so far, all starts), iteration (of this start's optimiser), loss and best
+Progress = Callable[[dict[str, float]], None]
 # the grid solver's refinement for extreme drift, capped lower than for prediction: it only
 # matters far from any optimum (random starts), and a fit makes thousands of evaluations
 _FIT_MAX_SUBSTEPS = 3
 _WLS_Q = (0.1, 0.3, 0.5, 0.7, 0.9)
 _WLS_W = np.array([2.0, 2.0, 1.0, 1.0, 0.5])
+
+
+def fittable_of(model: DecisionModel) -> dict[str, tuple[str, float, float]]:
+    """``model.fittable()``, each parameter also under its "slot.field" name."""
+    table = model.fittable()
+    return table | {key: (key, lo, hi) for key, lo, hi in table.values()}
 
 
 @dataclass(frozen=True)
@@ -77,7 +86,7 @@ def load_trials(
     path = Path(path)
     try:
         df = pd.read_csv(path)
-    except (OSError, pd.errors.ParserError, UnicodeDecodeError) as err:
+    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
         raise InputError(path, "", str(path), f"cannot read a CSV table ({err})") from None
     for col in ("RT", "tta_condition", "d_condition"):
         if col not in df.columns:
@@ -254,20 +263,26 @@ def fit_phenotype(
     contamination: float = 0.02,
     name: str = "fitted",
     maxiter: int = 200,
+    progress: Progress | None = None,
 ) -> FitResult:
-    """Fit the ``free`` parameters (names in FIT_PARAMETERS) of ``base`` to ``data``."""
+    """Fit the ``free`` parameters of ``base`` to ``data`` (names or "slot.field" of those its
+    components declare fittable, ``base.model.fittable()``);
+    ``progress`` (if given) is told of every evaluation (see :data:`Progress`)."""
     if loss not in ("nll", "wls"):
         raise ValueError(f"loss must be 'nll' or 'wls', got {loss!r}")
-    unknown = [p for p in free if p not in FIT_PARAMETERS]
+    base_ph = get_phenotype(base)
+    table = fittable_of(base_ph.model)
+    unknown = [p for p in free if p not in table]
     if unknown:
-        raise ValueError(f"unknown parameters {unknown}; fittable: {list(FIT_PARAMETERS)}")
+        raise ValueError(
+            f"unknown parameters {unknown}; fittable: {list(base_ph.model.fittable())}"
+        )
     if len(data) == 0:
         raise ValueError("no trials to fit")
     rng = np.random.default_rng(0) if rng is None else rng
-    base_ph = get_phenotype(base)
-    keys = [FIT_PARAMETERS[p][0] for p in free]
-    lo = np.array([FIT_PARAMETERS[p][1] for p in free])
-    hi = np.array([FIT_PARAMETERS[p][2] for p in free])
+    keys = [table[p][0] for p in free]
+    lo = np.array([table[p][1] for p in free])
+    hi = np.array([table[p][2] for p in free])
     values = base_ph.parameters()
     obj = _Objective(data, loss, window, dt, n_cells, contamination)
 
@@ -278,13 +293,27 @@ def fit_phenotype(
     u0 = np.clip((np.array([values[k] for k in keys]) - lo) / (hi - lo), 0.0, 1.0)
     starts = [u0] + [rng.uniform(0.05, 0.95, size=len(free)) for _ in range(max(n_starts - 1, 0))]
     results = []
-    for u in starts:
+    state = {"start": 0, "n_starts": len(starts), "iteration": 0, "best": np.inf}
+
+    def loss_of(v: NDArray) -> float:
+        f = obj(phen(v))
+        state["best"] = min(state["best"], f)
+        if progress is not None:
+            progress(state | {"evaluations": obj.n_eval, "loss": f})
+        return f
+
+    def next_iteration(*_: object) -> None:
+        state["iteration"] += 1
+
+    for i, u in enumerate(starts):
+        state["start"], state["iteration"] = i, 0
         res = minimize(
-            lambda v: obj(phen(v)),
+            loss_of,
             u,
             method="L-BFGS-B",
             bounds=[(0.0, 1.0)] * len(free),
             options={"maxiter": maxiter, "eps": 1e-6},
+            callback=next_iteration,
         )
         results.append((res.x, float(res.fun)))
     best_u, best = min(results, key=lambda r: r[1])
