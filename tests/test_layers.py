@@ -12,7 +12,13 @@ import pytest
 import drivermodel
 
 SRC = Path(drivermodel.__file__).parent
-SHARED = ("drivermodel._jit", "drivermodel.polyline", "drivermodel.rates", "drivermodel.errors")
+SHARED = (
+    "drivermodel._jit",
+    "drivermodel.polyline",
+    "drivermodel.rates",
+    "drivermodel.errors",
+    "drivermodel.io",
+)
 #: what each model package may import of drivermodel besides itself
 ALLOWED = {
     "cognition": SHARED,

@@ -33,7 +33,7 @@ def check_regular_file(path: str | Path, what: str, field: str = "", value: Any 
     try:
         st = os.stat(path)
     except OSError as err:
-        raise InputError(path, field, shown, f"a readable {what} ({err.strerror})") from None
+        raise InputError(path, field, shown, f"cannot read this {what} ({err.strerror})") from None
     if not stat.S_ISREG(st.st_mode):
         kind = "a folder" if stat.S_ISDIR(st.st_mode) else "not a regular file"
         raise InputError(path, field, shown, f"a regular {what} file (this is {kind})")
@@ -54,7 +54,7 @@ def read_bytes(path: str | Path, what: str, field: str = "", value: Any = None) 
             data = f.read(MAX_TEXT_BYTES + 1)
     except OSError as err:
         shown = str(path) if value is None else value
-        raise InputError(path, field, shown, f"a readable {what} ({err.strerror})") from None
+        raise InputError(path, field, shown, f"cannot read this {what} ({err.strerror})") from None
     if len(data) > MAX_TEXT_BYTES:
         raise InputError(path, field, str(path), f"a {what} of at most {MAX_TEXT_BYTES >> 20} MB")
     return data
@@ -142,11 +142,14 @@ def read_csv_table(path: str | Path, what: str = "CSV table") -> Any:
         df = pd.read_csv(_io.StringIO(text))
     except pd.errors.EmptyDataError:
         raise InputError(
-            path, "", None, f"a {what} with a header row and data (it is empty)"
+            path,
+            "",
+            None,
+            f"cannot read a table from this {what}: it is empty (expected a header row and data)",
         ) from None
     except (pd.errors.ParserError, ValueError) as err:
         why = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
-        raise InputError(path, "", None, f"a {what} ({why})") from None
+        raise InputError(path, "", None, f"cannot read this {what} as a table ({why})") from None
     if df.empty:
         raise InputError(path, "", None, f"a {what} with at least one data row")
     return df

@@ -186,7 +186,8 @@ def test_a_file_level_error_has_no_placeholder_field(tmp_path):
     msg = pytest.raises(InputError, load_scenario, path).value.one_line()
     assert "<file>" not in msg and msg.startswith(f"{path}: a scenario file in valid TOML")
     msg = pytest.raises(InputError, load_scenario, tmp_path / "none.toml").value.one_line()
-    assert msg == f"{tmp_path / 'none.toml'}: a readable scenario file (No such file or directory)"
+    none = tmp_path / "none.toml"
+    assert msg == f"{none}: cannot read this scenario file (No such file or directory)"
 
 
 @pytest.mark.parametrize(

@@ -34,6 +34,7 @@ from drivermodel.cognition.gap_acceptance import QUANTILES, go_rt_mass, rt_summa
 from drivermodel.cognition.model import DecisionModel
 from drivermodel.cognition.phenotypes import Phenotype, get_phenotype
 from drivermodel.errors import InputError
+from drivermodel.io import read_csv_table
 
 #: fittable parameters of the default (published) model: name -> (slot.field, lower, upper),
 #: as its components declare them (``DecisionModel.fittable``; a phenotype with other
@@ -84,10 +85,7 @@ def load_trials(
     """Read a trial CSV (columns subj_id, RT, tta_condition, d_condition, and decision
     ("Turn"/"Wait" or "go"/"wait") or is_turn_decision), apply the paper's exclusions."""
     path = Path(path)
-    try:
-        df = pd.read_csv(path)
-    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
-        raise InputError(path, "", str(path), f"cannot read a CSV table ({err})") from None
+    df = read_csv_table(path, "trial CSV")  # regular file, UTF-8, a table: else one line
     for col in ("RT", "tta_condition", "d_condition"):
         if col not in df.columns:
             raise InputError(path, col, None, f"missing column; have {list(df.columns)}")

@@ -22,6 +22,7 @@ from typing import Any
 from drivermodel.cognition._validate import ParameterError
 from drivermodel.cognition.model import REGISTRIES, DecisionModel, component_kind
 from drivermodel.errors import InputError
+from drivermodel.io import read_toml
 
 _PACKAGE_DIR = "phenotypes"
 
@@ -155,14 +156,7 @@ def phenotype_from_dict(data: dict[str, Any], source: str | Path | None = None) 
 def load_phenotype(path: str | Path) -> Phenotype:
     """Read a phenotype TOML file."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise InputError(path, "", str(path), f"cannot read the file ({err.strerror})") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(path, "", str(err).split("\n")[0], "expected valid TOML") from None
+    data = read_toml(path, "phenotype file")  # regular file, UTF-8, TOML: else one line
     return phenotype_from_dict(data, path)
 
 
