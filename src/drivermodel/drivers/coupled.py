@@ -142,8 +142,6 @@ class CoupledDriver:
             *self._grip_columns(),
         )
         self.phase = "approaching"
-        self.wheel_angle = 0.0
-        self.wheel_rate = 0.0
         self.pedal = -1.0
         self.t_arrive: float | None = None
         self.t_go: float | None = None
@@ -182,6 +180,17 @@ class CoupledDriver:
         self._v_cap = math.inf  # [m/s] preview form: the speed the arms can steer at
         self._goal_ahead = 0.0  # [rad] preview form: the wheel angle the path needs next
         self._i_preview = 0
+
+    # ---------------------------------------------------------------------- outputs
+    @property
+    def wheel_angle(self) -> float:
+        """[rad] the steering-wheel angle (the body's, after its last step)."""
+        return self.body.wheel_angle
+
+    @property
+    def wheel_rate(self) -> float:
+        """[rad/s] the steering-wheel rate now (no side effect: read when recorded)."""
+        return self.body.wheel_rate
 
     # ---------------------------------------------------------------------- helpers
     def _activation_difference(self) -> float:
@@ -325,8 +334,7 @@ class CoupledDriver:
 
     def body_step(self, dt: float, self_aligning_torque: float) -> float:
         self._sat = self_aligning_torque
-        w = self.wheel_angle = self.body.step(dt, self_aligning_torque)
-        return w
+        return self.body.step(dt, self_aligning_torque)
 
     def trace(self) -> dict[str, Any]:
         b = self.body
@@ -347,7 +355,6 @@ class CoupledDriver:
             "q_des_elbow": float(q_des[0, 1]),
             "qp_fallback": b.qp_fallback,
         }
-        self.wheel_rate = b.wheel_rate
         for name, a in zip(b.muscle_names, b.activations, strict=True):
             row[f"act_{name}"] = float(a)
         tags = ("r", "l")[: b.n_arms]

@@ -1,0 +1,44 @@
+"""The coupled driver's fixed-seed traces equal the references written by the code before the
+compiled body step (issue 17): every recorded column within 1e-9.
+
+The references (``data/coupled_reference_*.csv.gz``, ``data/make_coupled_reference.py``) were
+written by main 1cde531, whose recorded ``wheel_rate`` lagged one sample (issue 16: the
+driver's ``trace()`` set it after the loop had read it). The fixed driver records the rate of
+its own sample, so its ``wheel_rate`` equals the reference's next row, and the first row's is
+the body's rate at the start (0).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+DATA = Path(__file__).resolve().parent / "data"
+TOL = 1e-9
+
+
+def _maker():
+    spec = importlib.util.spec_from_file_location("make_ref", DATA / "make_coupled_reference.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.parametrize("case", ["twoway", "tight_left"])
+def test_fixed_seed_trace_equals_the_reference(case: str) -> None:
+    ref = pd.read_csv(DATA / f"coupled_reference_{case}.csv.gz")
+    new = _maker().trace(case)
+    assert len(new) == len(ref), (len(new), len(ref))
+    for col in ref.columns:
+        if col == "wheel_rate":
+            continue
+        np.testing.assert_allclose(new[col], ref[col], rtol=0.0, atol=TOL, err_msg=col)
+    # the recorded wheel rate is the sample's own (the reference lags it by one row)
+    rate_new, rate_ref = new["wheel_rate"].to_numpy(), ref["wheel_rate"].to_numpy()
+    np.testing.assert_allclose(rate_new[:-1], rate_ref[1:], rtol=0.0, atol=TOL)
+    assert rate_new[0] == 0.0
+    assert np.max(np.abs(rate_new[:-1] - rate_ref[:-1])) > 0.1  # the lag was real: it differs
