@@ -131,8 +131,10 @@ def stages(n: int, two_hands: bool = False) -> dict:
     """Median per-call cost [us] of each stage, at a mid-turn state."""
     import pinocchio as pin
 
-    from drivermodel.body.body import Body, body_step_kernel, integrate_kernel
+    from drivermodel.body.body import Body, body_step_kernel
     from drivermodel.body.params import BodyParams
+    from drivermodel.body.planar import constrained_acceleration
+    from drivermodel.body.step import muscle_torques
 
     b = Body(BodyParams(two_hands=two_hands))
     f = quintic(0.0, 1.0, 0.0, 1.0)
@@ -143,45 +145,37 @@ def stages(n: int, two_hands: bool = False) -> dict:
         b.step(DT, 0.0)
     q, v = b.q.copy(), b.v.copy()
     c = b.controller
+    args = b._step_args
+    st = b.bank.state.copy()
     acc = np.zeros_like(v)
+    p = b.params
+    pin_data = b.model.createData()
+    cms = pin.StdVec_RigidConstraintModel()
+    cds = pin.StdVec_RigidConstraintData()
+    for cm in b.constraints:
+        cms.append(cm)
+        cds.append(cm.createData())
+    pin.initConstraintDynamics(b.model, pin_data, cms, cds)
+    prox = pin.ProximalSettings(1e-12, p.constraint_mu, 3)
+
+    def restore() -> None:
+        b.q[:], b.v[:], b.bank.state[:] = q, v, st
+
     res = {
-        "muscles_kernel": _median_us(
-            lambda: body_step_kernel(
-                b._ci,
-                b._cf,
-                b.q,
-                b.v,
-                b.a_tilde,
-                b.bank.state,
-                b.paths.dl_dq,
-                b.tau,
-                b._pi,
-                b._pf,
-                b.bank.params,
+        "muscles_kernel": _median_us(lambda: muscle_torques(*args[:11]), n),
+        "constrained_dynamics_compiled": _median_us(
+            lambda: constrained_acceleration(
+                b.q, b.v, b.tau, b._geo, b._con, p.wheel_radius, p.wheel_inertia, args[13], acc
             ),
             n,
         ),
-        "constraint_dynamics": _median_us(
-            lambda: pin.constraintDynamics(
-                b.model, b.data, b.q, b.v, b.tau, b.constraints, b.constraint_data, b.prox
-            ),
-            n,
+        "constraint_dynamics_pinocchio": _median_us(
+            lambda: pin.constraintDynamics(b.model, pin_data, b.q, b.v, b.tau, cms, cds, prox), n
         ),
-        "integrate": _median_us(lambda: integrate_kernel(q.copy(), v.copy(), acc, DT), n),
+        "body_step_kernel": _median_us(lambda: body_step_kernel(*args), n),
         "body_step_total": _median_us(lambda: b.step(DT, 0.0), n),
     }
-    b.q[:], b.v[:] = q, v
-    m, d = c.model, c.data
-
-    def terms() -> None:
-        pin.forwardKinematics(m, d, q, v, c._zero)
-        pin.updateFramePlacements(m, d)
-        pin.computeJointJacobians(m, d, q)
-        pin.crba(m, d, q)
-        pin.nonLinearEffects(m, d, q, v)
-        pin.computeGeneralizedGravity(m, d, q)
-
-    res["control_pinocchio_terms"] = _median_us(terms, n // 4)
+    restore()
     res["control_task_space_total"] = _median_us(
         lambda: c.compute(
             q,

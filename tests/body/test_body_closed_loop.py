@@ -119,13 +119,14 @@ def test_wheel_moments_match_virtual_work_by_finite_differences(two_hands: bool)
     assert (moments > 1.0).any() and (moments < -1.0).any()
 
 
-def test_bad_parameters_raise_input_error() -> None:
-    with pytest.raises(InputError, match="tendon_model"):
+def test_bad_parameters_raise_input_error_named_as_the_user_writes_them() -> None:
+    with pytest.raises(InputError) as err:
         Body(BodyParams(tendon_model="springy"))
-    body = Body(BodyParams(control_period=0.01))
-    assert body.steps_per_control(1e-3) == 10
-    with pytest.raises(InputError, match="control_period"):
-        body.steps_per_control(3e-3)
+    assert err.value.field == "driver.params.body.tendon_model"
+    assert "'elastic'" in err.value.accepted
+    with pytest.raises(InputError) as err:
+        Body(BodyParams(control_period=0.0))
+    assert err.value.field == "driver.params.body.control_period"
 
 
 def test_joint_target_maps_to_the_wheel_angle() -> None:

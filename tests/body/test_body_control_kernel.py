@@ -1,13 +1,15 @@
 """The control kernel's scalar 2x2 algebra against the same terms in numpy matrix form.
 
 ``reference_control`` below is eq 17-28 and 31-32 written with numpy matrices (the form the
-kernel had before it was unrolled into scalars); both see the same Pinocchio terms at random
-states, for both task spaces and both control laws.
+kernel had before it was unrolled into scalars), on the multibody terms computed by Pinocchio
+(``pinocchio_terms``); the controller computes them with its compiled planar model
+(``planar.world_terms``). Random states, both task spaces, both control laws.
 """
 
 import math
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from drivermodel.body import Body, BodyParams
@@ -30,8 +32,27 @@ from drivermodel.body.control import (
     STIFF,
     TASK_SPACES,
     arm_ik_kernel,
-    control_kernel,
+    task_kernel,
 )
+
+
+def pinocchio_terms(c, q, v):
+    """M (upper triangle), nle, g, and per hand the LOCAL_WORLD_ALIGNED frame Jacobian (6 rows),
+    classical acceleration (zero joint acceleration) and position, from Pinocchio."""
+    m, d = c.model, c.model.createData()
+    pin.forwardKinematics(m, d, q, v, np.zeros(m.nv))
+    pin.computeJointJacobians(m, d, q)
+    pin.crba(m, d, q)
+    pin.nonLinearEffects(m, d, q, v)
+    pin.computeGeneralizedGravity(m, d, q)
+    n = len(c.frames)
+    jac, acc, pos = np.zeros((n, 6, m.nv)), np.zeros((n, 2)), np.zeros((n, 2))
+    lwa = pin.LOCAL_WORLD_ALIGNED
+    for k, fid in enumerate(c.frames):
+        jac[k] = pin.getFrameJacobian(m, d, fid, lwa)
+        acc[k] = pin.getFrameClassicalAcceleration(m, d, fid, lwa).linear[:2]
+        pos[k] = pin.updateFramePlacement(m, d, fid).translation[:2]
+    return d.M.copy(), d.nle.copy(), d.g.copy(), jac, acc, pos
 
 
 def _inv_small(m):
@@ -216,9 +237,8 @@ def test_control_kernel_matches_matrix_form(two_hands: bool, task_space: str, la
         a_ref, b_ref = np.zeros_like(a_new), np.zeros_like(b_new)
         gamma_ref, q_des_ref = np.zeros_like(gamma_new), np.zeros_like(q_des_new)
         args = (c.law, c.task, c.par, q, v, theta_d, rate_d, accel_d, tau_ext)
-        d = c.data
         ok = reference_control(
-            *args, d.M, d.nle, d.g, c._jac, c._acc, c._pos, c.base, c.trans, c.hands,
+            *args, *pinocchio_terms(c, q, v), c.base, c.trans, c.hands,
             dl_dq, k_f, f_p, n_m, q_des_ref, gamma_ref, a_ref, b_ref,
         )  # fmt: skip
         assert ok
@@ -228,7 +248,7 @@ def test_control_kernel_matches_matrix_form(two_hands: bool, task_space: str, la
         np.testing.assert_allclose(b_new, b_ref, rtol=1e-9, atol=1e-12 * scale)
         np.testing.assert_allclose(q_des_new, q_des_ref, rtol=0.0, atol=1e-12)
     assert math.isfinite(scale) and scale > 0.0
-    assert control_kernel.signatures  # the compiled kernel was the one exercised
+    assert task_kernel.signatures  # the compiled kernel (terms + control_kernel) was exercised
 
 
 @pytest.mark.parametrize("law", ["cmc", "simplified"])
@@ -266,10 +286,9 @@ def test_control_kernel_free_hand_matches_matrix_form(law: str) -> None:
         c.compute(q, v, theta_d, rate_d, accel_d, 1.5, dl_dq, k_f, f_p, n_m, a_new, b_new)
         gamma_ref, q_des_ref = np.zeros_like(c.gamma), np.zeros_like(c.q_des)
         a_ref, b_ref = np.zeros_like(a_new), np.zeros_like(b_new)
-        d = c.data
         ok = reference_control(
             c.law, c.task, c.par, q, v, theta_d, rate_d, accel_d, 1.5,
-            d.M, d.nle, d.g, c._jac, c._acc, c._pos, c.base, c.trans, c.hands,
+            *pinocchio_terms(c, q, v), c.base, c.trans, c.hands,
             dl_dq, k_f, f_p, n_m, q_des_ref, gamma_ref, a_ref, b_ref,
         )  # fmt: skip
         assert ok

@@ -1,5 +1,15 @@
 """The coupled driver's fixed-seed traces equal the references written by the code before the
-compiled body step (issue 17): every recorded column within 1e-9.
+compiled body step (issue 17).
+
+That step solves the constrained multibody exactly (``body/planar.py``) where Pinocchio's
+``constraintDynamics`` ran a proximal solve, and computes the controller's terms in its own
+order: the same accelerations within ~1e-12 (``tests/body/test_body_planar.py``). The
+activation QP, solved to piqp's tolerance (eps_abs 2e-9, activations within ~1e-7 of the exact
+optimum, ``body/qp.py``), turns such round-off into differences of its own accuracy, so the
+traces are not equal bit for bit: measured, every column within 3e-7 on the two-way turn and
+within 3e-6 on the tight turn with its regrips (the wheel rate, whose scale is ~3 rad/s), the
+swing within 1e-7 m. Held here: every column within ``TOL`` = 2e-5, the lateral offset (the
+swing's source) within ``TOL_SWING`` = 1e-5 m (issue 17 asks for the swing within 1 mm).
 
 The references (``data/coupled_reference_*.csv.gz``, ``data/make_coupled_reference.py``) were
 written by main 1cde531, whose recorded ``wheel_rate`` lagged one sample (issue 16: the
@@ -18,7 +28,8 @@ import pandas as pd
 import pytest
 
 DATA = Path(__file__).resolve().parent / "data"
-TOL = 1e-9
+TOL = 2e-5  # [column units] (module docstring)
+TOL_SWING = 1e-5  # [m]
 
 
 def _maker():
@@ -42,3 +53,8 @@ def test_fixed_seed_trace_equals_the_reference(case: str) -> None:
     np.testing.assert_allclose(rate_new[:-1], rate_ref[1:], rtol=0.0, atol=TOL)
     assert rate_new[0] == 0.0
     assert np.max(np.abs(rate_new[:-1] - rate_ref[:-1])) > 0.1  # the lag was real: it differs
+    # the swing: the largest outward (right of the path, a left turn) offset
+    swing_new, swing_ref = -new["lateral_offset"].min(), -ref["lateral_offset"].min()
+    assert swing_ref > 0.1
+    assert abs(swing_new - swing_ref) < TOL_SWING, (swing_new, swing_ref)
+    np.testing.assert_allclose(new["lateral_offset"], ref["lateral_offset"], atol=TOL_SWING)

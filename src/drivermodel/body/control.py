@@ -8,7 +8,8 @@ Task spaces (``task_space``):
 - "rim": the 1-D arc coordinate s = r theta along the rim tangent t, J_s = t^T J_hand; the
   posture then acts in the 1-D null space. Because the radial grip force leaks into the 1-D
   task dynamics (Jbar is not orthogonal to the radial direction), it tracks less well.
-From the controller's own Pinocchio Data at the (delayed) sensed state, per arm:
+From the multibody terms at the (delayed) sensed state (``planar.world_terms``: Pinocchio's
+M, nle, g, hand Jacobians and classical accelerations, compiled), per arm:
     Lambda = (J M^-1 J^T)^-1, Jbar = M^-1 J^T Lambda, mu = Jbar^T b - Lambda Jdot qdot,
     p = Jbar^T g, N^T = I - J^T Jbar^T (all eq 19).
 The wheel is added as an augmented object (Khatib 1995, IJRR 14(1)): each of n hands carries
@@ -36,6 +37,9 @@ from drivermodel._jit import jit
 from drivermodel.body.multibody import arm_base_placement, hand_grip_angles
 from drivermodel.body.muscle_set import ELBOW_IN_HUMERUS
 from drivermodel.body.params import BodyParams
+from drivermodel.body.planar import arm_geometry, arm_ik_kernel, world_terms
+
+__all__ = ["TASK_SPACES", "TaskController", "arm_ik_kernel", "control_kernel", "task_kernel"]
 
 TASK_SPACES = {"hand": 0, "rim": 1}  # registry: task-space choice -> kernel code
 
@@ -59,31 +63,6 @@ TASK_SPACES = {"hand": 0, "rim": 1}  # registry: task-space choice -> kernel cod
     EY,
     N_PAR,
 ) = range(17)
-
-
-@jit
-def arm_ik_kernel(tx, ty, base, trans, arm, ex, ey, lh, out, row):
-    """Closed-form IK of one arm (elbow-flexion-positive branch) into out[row].
-
-    Returns False if the target is out of reach.
-    """
-    dx = tx - trans[arm, 0]
-    dy = ty - trans[arm, 1]
-    px = base[arm, 0, 0] * dx + base[arm, 1, 0] * dy  # base^T (target - shoulder)
-    py = base[arm, 0, 1] * dx + base[arm, 1, 1] * dy
-    a_c = -ey * lh  # e . R(q2) h = a_c cos q2 + b_s sin q2, h = (0, -lh)
-    b_s = ex * lh
-    k = 0.5 * (px * px + py * py - ex * ex - ey * ey - lh * lh)
-    amp = math.hypot(a_c, b_s)
-    if abs(k) > amp:
-        return False
-    q2 = math.atan2(b_s, a_c) + math.acos(k / amp)
-    wx = ex + lh * math.sin(q2)
-    wy = ey - lh * math.cos(q2)
-    q1 = math.atan2(py, px) - math.atan2(wy, wx)
-    out[row, 0] = math.atan2(math.sin(q1), math.cos(q1))
-    out[row, 1] = q2
-    return True
 
 
 @jit
@@ -272,12 +251,25 @@ def control_kernel(
     return ok
 
 
+@jit
+def task_kernel(
+    law, task, par, q, v, theta_d, rate_d, accel_d, tau_ext, geo, work, m_full, nle, g, jac,
+    acc, pos, base, trans, hands, dl_dq, k_f, f_p, n_m, q_des, gamma, a_mat, b_vec,
+):  # fmt: skip
+    """The multibody terms at (q, v) (``planar.world_terms``, Pinocchio's quantities) and
+    ``control_kernel`` on them, in one compiled call; returns False if IK fails."""
+    world_terms(q, v, geo, par[INERTIA], work, m_full, nle, g, jac, acc, pos)
+    return control_kernel(
+        law, task, par, q, v, theta_d, rate_d, accel_d, tau_ext, m_full, nle, g, jac, acc,
+        pos, base, trans, hands, dl_dq, k_f, f_p, n_m, q_des, gamma, a_mat, b_vec,
+    )  # fmt: skip
+
+
 class TaskController:
-    """Pinocchio terms at the sensed state -> desired torques and QP rows (one kernel call)."""
+    """Multibody terms at the sensed state -> desired torques and QP rows (one kernel call)."""
 
     def __init__(self, model: pin.Model, hand_frames: list[int], p: BodyParams) -> None:
         self.model = model
-        self.data = model.createData()  # the controller's own workspace
         self.frames = hand_frames
         self.p = p
         n = len(hand_frames)
@@ -322,12 +314,14 @@ class TaskController:
         self.hands[:, 6] = p.wheel_radius
         self.gamma = np.zeros(2 * n)  # [N m] desired joint torques, arm-major
         self.q_des = np.zeros((n, 2))  # [rad] posture targets of the last step
-        self._jac = np.zeros((n, 6, model.nv))
-        self._acc = np.zeros((n, 2))
-        self._pos = np.zeros((n, 2))
-        self._zero = np.zeros(model.nv)
-        # views of the Data's M (upper triangle), nle and g, which Pinocchio fills in place
-        self._m_full, self._nle, self._g = self.data.M, self.data.nle, self.data.g
+        # the multibody terms at the sensed state (planar.world_terms fills them in place)
+        nv = model.nv
+        self._geo = arm_geometry(p, n)
+        self._work = np.zeros((n, 17))
+        self._m_full, self._nle, self._g = np.zeros((nv, nv)), np.zeros(nv), np.zeros(nv)
+        self._jac = np.zeros((n, 2, nv))  # the grip points' Jacobians (world x, y rows)
+        self._acc = np.zeros((n, 2))  # their accelerations at zero joint acceleration
+        self._pos = np.zeros((n, 2))  # their positions [m]
 
     def compute(
         self,
@@ -345,45 +339,12 @@ class TaskController:
         b_vec: np.ndarray,
     ) -> np.ndarray:
         """Fill gamma [N m] and the QP rows for wheel target theta_d [rad], rate [rad/s], accel."""
-        model, data = self.model, self.data
-        pin.forwardKinematics(model, data, q, v, self._zero)
-        pin.computeJointJacobians(model, data, q)
-        pin.crba(model, data, q)
-        pin.nonLinearEffects(model, data, q, v)
-        pin.computeGeneralizedGravity(model, data, q)
-        lwa = pin.LOCAL_WORLD_ALIGNED
-        for k, fid in enumerate(self.frames):
-            self._jac[k] = pin.getFrameJacobian(model, data, fid, lwa)
-            self._acc[k] = pin.getFrameClassicalAcceleration(model, data, fid, lwa).linear[:2]
-            self._pos[k] = pin.updateFramePlacement(model, data, fid).translation[:2]
-        ok = control_kernel(
-            self.law,
-            self.task,
-            self.par,
-            q,
-            v,
-            theta_d,
-            rate_d,
-            accel_d,
-            tau_ext,
-            self._m_full,
-            self._nle,
-            self._g,
-            self._jac,
-            self._acc,
-            self._pos,
-            self.base,
-            self.trans,
-            self.hands,
-            dl_dq,
-            k_f,
-            f_p,
-            n_m,
-            self.q_des,
-            self.gamma,
-            a_mat,
-            b_vec,
-        )
+        ok = task_kernel(
+            self.law, self.task, self.par, q, v, theta_d, rate_d, accel_d, tau_ext, self._geo,
+            self._work, self._m_full, self._nle, self._g, self._jac, self._acc, self._pos,
+            self.base, self.trans, self.hands, dl_dq, k_f, f_p, n_m, self.q_des, self.gamma,
+            a_mat, b_vec,
+        )  # fmt: skip
         if not ok:
             raise RuntimeError("the hands' rim points are out of the arms' reach")
         return self.gamma

@@ -83,7 +83,7 @@ class BodyParams:
     lambda_scale: float = 1.0  # internal model error on Lambda-hat (eq 25-27)
     mu_scale: float = 1.0  # internal model error on mu-hat
     p_scale: float = 1.0  # internal model error on p-hat (gravity, wheel load)
-    control_period: float = 0.01  # [s] QP period; Body.steps_per_control(dt) checks it against dt
+    control_period: float = 0.01  # [s] QP period (the coupled driver's arm control period)
     delay: float = 0.0  # [s] sensorimotor delay of the fed-back state
     volume_weighted: bool = False  # weight a^2 by muscle volume (F_max l_opt)
     # --- regrip (issue 12; body/regrip.py)

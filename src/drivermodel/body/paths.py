@@ -23,6 +23,10 @@ from drivermodel.body.muscle_set import ELBOW_IN_HUMERUS, MuscleSpec
 
 NOT_PULLEY = -(10**6)  # w_turns sentinel of an ordinary (non-pulley) wrap
 
+# rows of ``MusclePaths.kernel_blocks()``: named offsets shared by the fused kernel and caller
+PI_PT_BODY, PI_SEG_A, PI_SEG_B, PI_SEG_M, PI_SEG_W, PI_W_BODY, PI_W_SIDE, PI_W_TURNS = range(8)
+PF_PT_X, PF_PT_Y, PF_W_CX, PF_W_CY, PF_W_R, PF_ELBOW = range(6)  # PF_ELBOW: (x, y, 0, ...)
+
 
 @dataclass(frozen=True)
 class PackedPaths:
@@ -287,18 +291,32 @@ class MusclePaths:
     def kernel_blocks(self) -> tuple[np.ndarray, np.ndarray]:
         """The geometry packed as one int and one float block for a fused kernel.
 
-        ints (8, K): pt_body, seg_a, seg_b, seg_m, seg_w, w_body, w_side, w_turns;
-        floats (6, K): pt_x, pt_y, w_cx, w_cy, w_r, (elbow_x, elbow_y, 0...).
+        ints (8, K), rows ``PI_*``: pt_body, seg_a, seg_b, seg_m, seg_w, w_body, w_side,
+        w_turns; floats (6, K), rows ``PF_*``: pt_x, pt_y, w_cx, w_cy, w_r, (elbow_x, elbow_y,
+        0...).
         """
         p = self.packed
         k = max(len(p.pt_body), len(p.seg_a), len(p.w_body), 2)
         ints = np.zeros((8, k), np.int64)
         floats = np.zeros((6, k))
-        for row, arr in enumerate(
-            (p.pt_body, p.seg_a, p.seg_b, p.seg_m, p.seg_w, p.w_body, p.w_side, p.w_turns)
+        for row, arr in (
+            (PI_PT_BODY, p.pt_body),
+            (PI_SEG_A, p.seg_a),
+            (PI_SEG_B, p.seg_b),
+            (PI_SEG_M, p.seg_m),
+            (PI_SEG_W, p.seg_w),
+            (PI_W_BODY, p.w_body),
+            (PI_W_SIDE, p.w_side),
+            (PI_W_TURNS, p.w_turns),
         ):
             ints[row, : len(arr)] = arr
-        for row, arr in enumerate((p.pt_xy[:, 0], p.pt_xy[:, 1], p.w_c[:, 0], p.w_c[:, 1], p.w_r)):
+        for row, arr in (
+            (PF_PT_X, p.pt_xy[:, 0]),
+            (PF_PT_Y, p.pt_xy[:, 1]),
+            (PF_W_CX, p.w_c[:, 0]),
+            (PF_W_CY, p.w_c[:, 1]),
+            (PF_W_R, p.w_r),
+        ):
             floats[row, : len(arr)] = arr
-        floats[5, :2] = p.elbow
+        floats[PF_ELBOW, :2] = p.elbow
         return ints, floats
