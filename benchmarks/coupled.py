@@ -38,7 +38,10 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO / "src"))
+#: the source tree measured (default this repository's; another one, e.g. an older checkout's
+#: ``src``, to compare two versions side by side with the same benchmark)
+SRC = os.environ.get("DRIVERMODEL_BENCH_SRC", str(REPO / "src"))
+sys.path.insert(0, SRC)
 
 from drivermodel.scenario import load_scenario  # noqa: E402
 from drivermodel.sim import run_scenario  # noqa: E402
@@ -71,36 +74,54 @@ TIGHT = {"run.duration": DURATION, "run.after_exit": DURATION, "run.seed": 1, "o
 def _run(overrides: dict, scenario: Path = SCENARIO) -> dict:
     s = load_scenario(scenario, overrides)
     with tempfile.TemporaryDirectory() as tmp:
+        c0 = time.process_time()
         r = run_scenario(s, tmp)
+        cpu = time.process_time() - c0
     if r.status == "failed":
         raise SystemExit(f"benchmark run failed: {r.message}")
-    return r.summary
+    return {**r.summary, "cpu_s": cpu}  # [s] process CPU time of the run (load-robust)
 
 
-def _instrumented(overrides: dict) -> dict[str, dict[str, float]]:
-    """Wall time per component, by wrapping its method for one run."""
-    from drivermodel.body import body as body_mod
-    from drivermodel.body import control as control_mod
-    from drivermodel.body import qp as qp_mod
-    from drivermodel.cognition import process as process_mod
-    from drivermodel.drivers import coupled as coupled_mod
-    from drivermodel.vehicle import vehicle as vehicle_mod
+#: the stage table: (stage, owner module, attribute) wrapped for one instrumented run; a stage
+#: nested in another is listed under it (``parent``); names that a source tree lacks are skipped
+STAGES = (
+    ("body step", "drivermodel.body.body", "Body.step", None),
+    ("arm control", "drivermodel.body.body", "Body.control", None),
+    ("task space", "drivermodel.body.control", "TaskController.compute", "arm control"),
+    ("QP (piqp)", "drivermodel.body.qp", "ActivationQP.solve", "arm control"),
+    ("regrip step", "drivermodel.body.hands", "Hands._update_grips", "arm control"),
+    ("regrip step", "drivermodel.body.body", "Body._update_grips", "arm control"),
+    ("vehicle step", "drivermodel.vehicle.vehicle", "Vehicle.step", None),
+    ("decision step", "drivermodel.cognition.process", "DecisionProcess.step", None),
+    ("steering (pursuit)", "drivermodel.drivers.coupled", "pure_pursuit", None),
+    (
+        "steering (preview)", "drivermodel.drivers.steering_preview",
+        "CurvaturePreview.road_wheel", None,
+    ),
+    ("driver trace", "drivermodel.drivers.coupled", "CoupledDriver.trace", None),
+)  # fmt: skip
+#: Pinocchio functions timed wherever they are called (the hot path before issue 17 called
+#: constraintDynamics every body step and five dynamics algorithms every control step)
+PIN_FUNCS = (
+    "constraintDynamics", "forwardKinematics", "computeJointJacobians", "crba",
+    "nonLinearEffects", "computeGeneralizedGravity", "getFrameJacobian",
+    "getFrameClassicalAcceleration", "updateFramePlacement", "framesForwardKinematics",
+    "getFrameVelocity",
+)  # fmt: skip
 
-    targets = {
-        "body_step": (body_mod.Body, "step"),
-        "arm_control": (body_mod.Body, "control"),
-        "arm_task_space": (control_mod.TaskController, "compute"),
-        "qp": (qp_mod.ActivationQP, "solve"),
-        "vehicle_step": (vehicle_mod.Vehicle, "step"),
-        "decision_step": (process_mod.DecisionProcess, "step"),
-        "pure_pursuit": (coupled_mod, "pure_pursuit"),
-    }
-    stats = {k: [0.0, 0] for k in targets}
-    saved = {}
+
+def _instrumented(overrides: dict) -> dict:
+    """The stage table: wall time per stage, by wrapping its function for one run."""
+    import importlib
+
+    import pinocchio as pin
+
+    stats: dict[str, list] = {}
+    saved = []
     clock = time.perf_counter
 
     def wrap(name, fn):
-        acc = stats[name]
+        acc = stats.setdefault(name, [0.0, 0])
 
         def timed(*a, **kw):
             t0 = clock()
@@ -111,24 +132,57 @@ def _instrumented(overrides: dict) -> dict[str, dict[str, float]]:
 
         return timed
 
-    for name, (owner, attr) in targets.items():
-        saved[name] = getattr(owner, attr)
-        setattr(owner, attr, wrap(name, saved[name]))
+    parents = {}
+    for name, module, attr, parent in STAGES:
+        try:
+            mod = importlib.import_module(module)
+        except ImportError:
+            continue
+        owner, _, leaf = attr.rpartition(".")
+        obj = getattr(mod, owner) if owner else mod
+        if leaf not in vars(obj):
+            continue
+        saved.append((obj, leaf, vars(obj)[leaf]))
+        setattr(obj, leaf, wrap(name, vars(obj)[leaf]))
+        parents[name] = parent
+    for f in PIN_FUNCS:
+        saved.append((pin, f, getattr(pin, f)))
+        setattr(pin, f, wrap("Pinocchio calls", getattr(pin, f)))
+    parents["Pinocchio calls"] = "(inside the stages above)"
     try:
         summary = _run(overrides)
     finally:
-        for name, (owner, attr) in targets.items():
-            setattr(owner, attr, saved[name])
+        for obj, leaf, fn in reversed(saved):
+            setattr(obj, leaf, fn)
     sim = summary["sim_time_s"]
-    return {
+    timers = summary["timers_s"]
+    loop = sum(timers.values())
+    rows = {
         k: {
             "calls": n,
             "total_s": tot,
             "us_per_call": 1e6 * tot / n if n else 0.0,
             "ms_per_sim_s": 1e3 * tot / sim,
+            "in": parents.get(k),
         }
         for k, (tot, n) in stats.items()
     }
+    traffic = timers["perceive"] + timers["sumo"]
+    rows["traffic (SUMO step, perception, ego move)"] = {"ms_per_sim_s": 1e3 * traffic / sim}
+    top = sum(r["total_s"] for k, r in rows.items() if "total_s" in r and parents.get(k) is None)
+    glue = loop - top - traffic
+    rows["Python glue (loop, driver, record)"] = {"ms_per_sim_s": 1e3 * glue / sim}
+    rows["loop total"] = {"ms_per_sim_s": 1e3 * loop / sim}
+    return rows
+
+
+def _print_stages(rows: dict) -> None:
+    print("stage table (controlled case, one instrumented run; ms per simulated s):")
+    for k, r in rows.items():
+        indent = "    " if r.get("in") else "  "
+        calls = f"{r['us_per_call']:7.1f} us x {r['calls']:6d}" if "calls" in r else " " * 19
+        where = f"  (in {r['in']})" if r.get("in") else ""
+        print(f"{indent}{k:<{44 - len(indent)}} {calls} {r['ms_per_sim_s']:7.2f}{where}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -163,13 +217,15 @@ def main(argv: list[str] | None = None) -> int:
             "loop_wall_s": loop,
             "rtf": rtf,
             "rtf_loop_only": best["sim_time_s"] / loop,
+            "rtf_cpu": best["sim_time_s"] / best["cpu_s"],
             "ratio_vs_sumo": best["wall_time_s"] / sumo,
             "timers_s": best["timers_s"],
             "went": best["went"],
         }
         stages = ", ".join(f"{k} {v:.2f} s" for k, v in best["timers_s"].items())
         print(
-            f"{name:>10}: rtf {rtf:5.2f}  ratio_vs_sumo {rtf and out[name]['ratio_vs_sumo']:6.1f}"
+            f"{name:>10}: rtf {rtf:5.2f}  ratio_vs_sumo {out[name]['ratio_vs_sumo']:6.1f}"
+            f"  (rtf by CPU time {out[name]['rtf_cpu']:5.2f})"
         )
         print(
             f"{'':>12}({best['wall_time_s']:.2f} s wall for {best['sim_time_s']:.1f} s; {stages})"
@@ -202,19 +258,12 @@ def main(argv: list[str] | None = None) -> int:
         if args.json:
             args.json.write_text(json.dumps(out, indent=2))
         return 0
-    out["components"] = comps = _instrumented(CASES["controlled"])
-    print("components (controlled case, instrumented run):")
-    for k, c in comps.items():
-        print(
-            f"  {k:>15}: {c['us_per_call']:7.1f} us/call x {c['calls']:6d}"
-            f" = {c['ms_per_sim_s']:6.1f} ms per simulated s"
-        )
-    body_per_step = (
-        comps["body_step"]["us_per_call"]
-        + comps["arm_control"]["total_s"] / max(comps["body_step"]["calls"], 1) * 1e6
-    )
-    out["body_us_per_body_step"] = body_per_step
-    print(f"body (step + its share of the arm control) per 1 ms body step: {body_per_step:.1f} us")
+    out["stages"] = rows = _instrumented(CASES["controlled"])
+    _print_stages(rows)
+    body = rows.get("body step", {}).get("ms_per_sim_s", 0.0)
+    arm = rows.get("arm control", {}).get("ms_per_sim_s", 0.0)
+    out["body_us_per_body_step"] = body + arm  # [us] per 1 ms body step = [ms] per sim s
+    print(f"body (step + its share of the arm control) per 1 ms body step: {body + arm:.1f} us")
     out["variants"] = {}
     for name, ov in {"default": {}, **VARIANTS}.items():
         best = min(

@@ -101,7 +101,9 @@ def _residual(
     eps0_t,
 ):
     """Tendon minus fibre force [N] at a candidate new fibre length x (backward Euler), and
-    its derivative d/dx [N/m] (analytic, for Newton's method)."""
+    its derivative d/dx [N/m] (analytic, for Newton's method); then f_L, f_PE, f_T and
+    cos(alpha) at x, computed as ``contraction_kernel`` computes them at the solution (so the
+    solution's are reused, not recomputed)."""
     h = height[i]
     lo = l_opt[i]
     ls = l_slack[i]
@@ -159,7 +161,7 @@ def _residual(
     dfm = a * (dfl * fv + fl * dfv / dt) + dfpe
     r = f_max[i] * (ft - fm * ca)
     dr = f_max[i] * (dft * dstrain - dfm * ca - fm * dca)
-    return r, dr
+    return r, dr, fl, fpe, ft, ca
 
 
 @jit
@@ -215,10 +217,12 @@ def contraction_kernel(
                 x = min(max(x0, lo + 1e-3 * (hi - lo)), hi - 1e-3 * (hi - lo))
             if w <= 0.0:  # the musculotendon is shorter than the tendon: slack, no force
                 x = x0
+            solved = False  # the loop stopped at x: its curves at x are the solution's
+            fl = fpe = ft = ca = 0.0
             for _ in range(
                 40 if w > 0.0 else 0
             ):  # safeguarded Newton (bisection when a step leaves the bracket)
-                r, slope = _residual(
+                r, slope, fl, fpe, ft, ca = _residual(
                     x,
                     x0,
                     dt,
@@ -238,6 +242,7 @@ def contraction_kernel(
                     eps0_t,
                 )
                 if abs(r) < 1e-6 * f_max[i] or hi - lo < 1e-12:  # [N] 1e-6 F_max (< 1 mN)
+                    solved = True
                     break
                 if r > 0.0:  # tendon pulls harder than the fibre resists: fibre lengthens
                     lo = x
@@ -247,8 +252,16 @@ def contraction_kernel(
                 if xn <= lo or xn >= hi:
                     xn = 0.5 * (lo + hi)
                 x = xn
-            ca = _cos_alpha(x, h)
             vm = (x - x0) / dt
+            if solved:  # the curves at x from the last residual: the same numbers
+                l_m[i] = x
+                out_force[i] = f_max[i] * ft
+                vs = v_max[i] * l_opt[i]
+                out_kf[i] = f_max[i] * fl * f_velocity(vm, 1.0, vs, a_f[i], f_len[i]) * ca
+                out_fp[i] = f_max[i] * fpe * ca
+                out_vm[i] = vm
+                continue
+            ca = _cos_alpha(x, h)
         l_m[i] = x
         ln = x / l_opt[i]
         fl = f_active_length(ln, gamma[i])
