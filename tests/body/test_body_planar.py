@@ -25,6 +25,7 @@ from drivermodel.body.planar import (
     N_CON,
     arm_geometry,
     constrained_acceleration,
+    hand_positions,
     world_terms,
 )
 
@@ -109,3 +110,22 @@ def test_constrained_acceleration_equals_constraint_dynamics(held: tuple[bool, .
         np.testing.assert_allclose(out, a_ref, rtol=0.0, atol=1e-12 * scale)
         assert (con[:, C_HELD] > 0).sum() == sum(held) and np.all(con[:, C_KP] > con[:, C_KD])
         assert np.all(np.isfinite(con[:, C_PSI]))
+
+
+def test_hand_positions_and_rim_angles_equal_pinocchio_forward_kinematics() -> None:
+    body = Body(BodyParams(two_hands=True))
+    m, d = body.model, body.model.createData()
+    geo, out = arm_geometry(body.params, 2), np.zeros((2, 2))
+    rng = np.random.default_rng(4)
+    for _ in range(10):
+        q, _, _ = _random_state(body, rng)
+        hand_positions(q, geo, out)
+        pin.framesForwardKinematics(m, d, q)
+        for k, fid in enumerate(body.hand_frames):
+            np.testing.assert_allclose(out[k], d.oMf[fid].translation[:2], rtol=0.0, atol=1e-14)
+        body.q[:] = q
+        rim = body.hand_rim_angles()
+        for k, fid in enumerate(body.hand_frames):
+            x, y = d.oMf[fid].translation[:2]
+            assert math.isclose(math.cos(rim[k]), x / math.hypot(x, y), abs_tol=1e-12)
+            assert math.isclose(math.sin(rim[k]), y / math.hypot(x, y), abs_tol=1e-12)

@@ -54,7 +54,11 @@ from drivermodel.body.step import (
 )
 from drivermodel.errors import InputError
 
-__all__ = ["CONTROL_LAWS", "Body", "body_step_kernel"]
+__all__ = ["CONTROL_LAWS", "ELBOW", "LEFT", "RIGHT", "SHOULDER", "Body", "body_step_kernel"]
+
+#: arm rows and joint columns of the (n_arms, 2) posture arrays (``q_des``, ``posture_for_wheel``)
+RIGHT, LEFT = 0, 1
+SHOULDER, ELBOW = 0, 1
 
 _muscle_arrays = muscle_arrays  # the earlier private name (analysis scripts, tests)
 
@@ -126,6 +130,7 @@ class Body(Hands):
         self._fc = fc
         self._geo = arm_geometry(p, self.n_arms)  # planar: the model's dynamics, compiled
         self._con = np.zeros((self.n_arms, N_CON))  # planar: the grips, set by ``Hands``
+        self._hand_xy = np.zeros((self.n_arms, 2))  # [m] scratch of ``hand_rim_angles``
         weights = arrays.f_max * arrays.l_opt if p.volume_weighted else None
         self.qp = ActivationQP(len(self.muscle_names), 2 * self.n_arms, weights, p.min_activation)
         self.controller = TaskController(self.model, self.hand_frames, p)
@@ -173,14 +178,10 @@ class Body(Hands):
         return float(self.v[0])
 
     @property
-    def shoulder(self) -> np.ndarray:
-        """(n_arms,) shoulder angles [rad] (right, then left)."""
-        return self.q[1::2]
-
-    @property
-    def elbow(self) -> np.ndarray:
-        """(n_arms,) elbow angles [rad] (right, then left)."""
-        return self.q[2::2]
+    def arm_q(self) -> np.ndarray:
+        """(n_arms, 2) joint angles [rad], rows ``RIGHT``, ``LEFT``, columns ``SHOULDER``,
+        ``ELBOW`` (a view of ``q``)."""
+        return self.q[1:].reshape(self.n_arms, 2)
 
     @property
     def activations(self) -> np.ndarray:
@@ -260,7 +261,7 @@ class Body(Hands):
 
     # ------------------------------------------------------------------ control and step
     def _q_arms(self) -> np.ndarray:
-        return self.q[1:].reshape(self.n_arms, 2)
+        return self.arm_q
 
     def _v_arms(self) -> np.ndarray:
         return self.v[1:].reshape(self.n_arms, 2)

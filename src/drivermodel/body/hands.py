@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from drivermodel.body.multibody import hand_grip_angles
-from drivermodel.body.planar import C_HELD, C_KD, C_KP, C_PSI
+from drivermodel.body.planar import C_HELD, C_KD, C_KP, C_PSI, hand_positions
 from drivermodel.body.regrip import HOLDING
 
 
@@ -38,11 +38,10 @@ class Hands:
 
         The hand's own position (so a free hand's too), on the branch of its rim point.
         """
-        d = self._diag
-        pin.framesForwardKinematics(self.model, d, self.q)
+        xy = self._hand_xy
+        hand_positions(self.q, self._geo, xy)
         out = np.zeros(self.n_arms)
-        for k, fid in enumerate(self.hand_frames):
-            pos = d.oMf[fid].translation
+        for k, pos in enumerate(xy):
             ref = self.regrip.hands[k].psi + self.q[0]
             a = math.atan2(pos[1], pos[0])
             out[k] = a + 2 * math.pi * round((ref - a) / (2 * math.pi))

@@ -292,3 +292,17 @@ def constrained_acceleration(q, v, tau, geo, con, radius, inertia, work, out):
         out[c] += minv[k, 0] * f1 + minv[k, 1] * f2
         out[c + 1] += minv[k, 1] * f1 + minv[k, 2] * f2
     out[0] += fw / inertia
+
+
+@jit
+def hand_positions(q, geo, out):
+    """(n_arms, 2) world positions [m] of the grip points at configuration q."""
+    for k in range(geo.shape[0]):
+        c = 1 + 2 * k
+        q1, q12 = q[c], q[c] + q[c + 1]
+        c1, s1 = math.cos(q1), math.sin(q1)
+        ex, ey, lh = geo[k, G_EX], geo[k, G_EY], geo[k, G_LH]
+        gx = c1 * ex - s1 * ey + math.sin(q12) * lh  # G = R(q1) e + R(q1 + q2) (0, -lh)
+        gy = s1 * ex + c1 * ey - math.cos(q12) * lh
+        out[k, 0] = geo[k, G_B00] * gx + geo[k, G_B01] * gy + geo[k, G_PX]
+        out[k, 1] = geo[k, G_B10] * gx + geo[k, G_B11] * gy + geo[k, G_PY]

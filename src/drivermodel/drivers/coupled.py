@@ -75,7 +75,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from drivermodel.body.body import Body
+from drivermodel.body.body import ELBOW, RIGHT, SHOULDER, Body
 from drivermodel.cognition import DecisionProcess, GapEvidence, get_phenotype
 from drivermodel.drivers.approach import Approach, judge_gap
 from drivermodel.drivers.base import DriverContext
@@ -285,7 +285,7 @@ class CoupledDriver:
             r = abs(self.x_rel) / p.x_full  # the decision's magnitude (go_reference units)
             level = p.posture_levels[0 if r < 1 / 3 else (1 if r < 2 / 3 else 2)]
             self.wheel_target = level * self._turn_wheel
-            self.body.set_joint_target(self.body.posture_for_wheel(self.wheel_target)[0])
+            self.body.set_joint_target(self.body.posture_for_wheel(self.wheel_target)[RIGHT])
         if self._i_arm % self._n_arm == 0:  # the arm's controller at its own rate
             self.body.control(self._sat)
             if self.body.qp_fallback:
@@ -338,7 +338,7 @@ class CoupledDriver:
 
     def trace(self) -> dict[str, Any]:
         b = self.body
-        q_des = b.q_des
+        q_des, q_arm = b.q_des, b.arm_q
         row = {
             "dv": self.ddm.x,
             "drift": self.ddm.drift,
@@ -349,10 +349,10 @@ class CoupledDriver:
             "x_rel": self.x_rel,
             "attending": self.ddm.attending,
             "wheel_target": self.wheel_target,
-            "q_shoulder": float(b.q[1]),
-            "q_elbow": float(b.q[2]),
-            "q_des_shoulder": float(q_des[0, 0]),
-            "q_des_elbow": float(q_des[0, 1]),
+            "q_shoulder": float(q_arm[RIGHT, SHOULDER]),  # [rad] the right arm's
+            "q_elbow": float(q_arm[RIGHT, ELBOW]),
+            "q_des_shoulder": float(q_des[RIGHT, SHOULDER]),
+            "q_des_elbow": float(q_des[RIGHT, ELBOW]),
             "qp_fallback": b.qp_fallback,
         }
         for name, a in zip(b.muscle_names, b.activations, strict=True):
