@@ -165,14 +165,22 @@ def stages(n: int, two_hands: bool = False) -> dict:
         "muscles_kernel": _median_us(lambda: muscle_torques(*args[:11]), n),
         "constrained_dynamics_compiled": _median_us(
             lambda: constrained_acceleration(
-                b.q, b.v, b.tau, b._geo, b._con, p.wheel_radius, p.wheel_inertia, args[13], acc
+                b.q,
+                b.v,
+                b.tau,
+                b._geo,
+                b._con,
+                p.wheel_radius,
+                p.wheel_inertia,
+                *args[13:15],
+                acc,
             ),
             n,
         ),
         "constraint_dynamics_pinocchio": _median_us(
             lambda: pin.constraintDynamics(b.model, pin_data, b.q, b.v, b.tau, cms, cds, prox), n
         ),
-        "body_step_kernel": _median_us(lambda: body_step_kernel(*args), n),
+        "body_step_kernel": _median_us(lambda: body_step_kernel(DT, 0.0, *args), n),
         "body_step_total": _median_us(lambda: b.step(DT, 0.0), n),
     }
     restore()

@@ -23,6 +23,8 @@ from drivermodel.body.planar import (
     C_KP,
     C_PSI,
     N_CON,
+    N_WORK,
+    SOLVE_SCRATCH,
     arm_geometry,
     constrained_acceleration,
     hand_positions,
@@ -41,7 +43,7 @@ def _random_state(body: Body, rng: np.random.Generator) -> tuple[np.ndarray, ...
 def test_planar_terms_equal_pinocchio(two_hands: bool) -> None:
     body = Body(BodyParams(two_hands=two_hands))
     p, n, m = body.params, body.n_arms, body.model
-    geo, work = arm_geometry(p, n), np.zeros((n, 17))
+    geo, work = arm_geometry(p, n), np.zeros((n, N_WORK))
     d = m.createData()
     rng = np.random.default_rng(11)
     for _ in range(20):
@@ -75,7 +77,7 @@ def test_constrained_acceleration_equals_constraint_dynamics(held: tuple[bool, .
     p = BodyParams(two_hands=len(held) == 2)
     body = Body(p)
     m, n = body.model, body.n_arms
-    geo, work = arm_geometry(p, n), np.zeros((n, 17))
+    geo, work = arm_geometry(p, n), np.zeros((n, N_WORK))
     cms, _ = grip_constraints(m, p)
     rng = np.random.default_rng(len(held) + 2 * held[0])
     prox = pin.ProximalSettings(1e-12, p.constraint_mu, 3)
@@ -104,7 +106,10 @@ def test_constrained_acceleration_equals_constraint_dynamics(held: tuple[bool, .
         pin.initConstraintDynamics(m, d, active, cds)
         a_ref = pin.constraintDynamics(m, d, q, v, tau, active, cds, prox)
         out = np.zeros(m.nv)
-        constrained_acceleration(q, v, tau, geo, con, p.wheel_radius, p.wheel_inertia, work, out)
+        sol = np.full(SOLVE_SCRATCH, np.nan)  # stale scratch must not matter
+        constrained_acceleration(
+            q, v, tau, geo, con, p.wheel_radius, p.wheel_inertia, work, sol, out
+        )
         scale = np.abs(a_ref).max()
         assert scale > 1.0
         np.testing.assert_allclose(out, a_ref, rtol=0.0, atol=1e-12 * scale)

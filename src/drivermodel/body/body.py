@@ -28,7 +28,7 @@ from drivermodel.body.muscles import (
 )
 from drivermodel.body.params import BodyParams
 from drivermodel.body.paths import MusclePaths
-from drivermodel.body.planar import N_CON, arm_geometry
+from drivermodel.body.planar import N_CON, N_WORK, SOLVE_SCRATCH, arm_geometry
 from drivermodel.body.qp import ActivationQP
 from drivermodel.body.regrip import REGRIP_STRATEGIES, RegripParams, RegripPlanner
 from drivermodel.body.step import (
@@ -41,7 +41,6 @@ from drivermodel.body.step import (
     FC_STIFFNESS,
     FC_TAU_ACT,
     FC_TAU_DEACT,
-    FC_TAU_EXT,
     IC_ACTIVATION,
     IC_N_MUSCLES,
     IC_N_POINTS,
@@ -162,7 +161,7 @@ class Body(Hands):
         self._step_args = (
             ic, fc, self.q, self.v, self.a_tilde, st, self.paths.dl_dq, self.tau,
             *self.paths.kernel_blocks(), self.bank.params, self._geo, self._con,
-            np.zeros((self.n_arms, 17)), self.acc,
+            np.zeros((self.n_arms, N_WORK)), np.zeros(SOLVE_SCRATCH), self.acc,
         )  # fmt: skip
         self.reset(0.0)
 
@@ -299,12 +298,9 @@ class Body(Hands):
         ``external_wheel_torque`` [N m] on the wheel (the vehicle's self-aligning torque).
         Returns the wheel angle [rad] after the step (``wheel_angle``).
         """
-        fc = self._fc
         if self._dt_ring is None:
             self._init_delay(dt)
-        fc[FC_DT] = dt
-        fc[FC_TAU_EXT] = external_wheel_torque
-        wheel = body_step_kernel(*self._step_args)
+        wheel = body_step_kernel(dt, external_wheel_torque, *self._step_args)
         self.time += dt
         if self._delay_steps:
             i = self._ring_i = (self._ring_i + 1) % self._ring_q.shape[0]

@@ -37,7 +37,7 @@ from drivermodel._jit import jit
 from drivermodel.body.multibody import arm_base_placement, hand_grip_angles
 from drivermodel.body.muscle_set import ELBOW_IN_HUMERUS
 from drivermodel.body.params import BodyParams
-from drivermodel.body.planar import arm_geometry, arm_ik_kernel, world_terms
+from drivermodel.body.planar import N_WORK, arm_geometry, arm_ik_kernel, world_terms
 
 __all__ = ["TASK_SPACES", "TaskController", "arm_ik_kernel", "control_kernel", "task_kernel"]
 
@@ -317,7 +317,7 @@ class TaskController:
         # the multibody terms at the sensed state (planar.world_terms fills them in place)
         nv = model.nv
         self._geo = arm_geometry(p, n)
-        self._work = np.zeros((n, 17))
+        self._work = np.zeros((n, N_WORK))
         self._m_full, self._nle, self._g = np.zeros((nv, nv)), np.zeros(nv), np.zeros(nv)
         self._jac = np.zeros((n, 2, nv))  # the grip points' Jacobians (world x, y rows)
         self._acc = np.zeros((n, 2))  # their accelerations at zero joint acceleration

@@ -51,6 +51,9 @@ from drivermodel.body.params import BodyParams
     N_GEO,
 ) = range(18)  # fmt: skip
 
+N_WORK = 18  # columns of the per-arm scratch: ``arm_terms``' 15 values, then M^-1 (3)
+SOLVE_SCRATCH = (4, 10)  # the Delassus solve's scratch: up to 4 constraint rows
+
 # per-hand grip constraint row: held (1) or free (0), rim angle psi of its rim point on the
 # wheel [rad], Baumgarte K_p [1/s^2] and K_d [1/s]
 C_HELD, C_PSI, C_KP, C_KD, N_CON = range(5)
@@ -156,7 +159,7 @@ def world_terms(q, v, geo, inertia, work, m_full, nle, g, jac, acc, pos):
     triangles), bias and gravity [SI]; per arm k: jac[k] the grip point's (2, nv) Jacobian
     (world x, y rows, LOCAL_WORLD_ALIGNED), acc[k] its classical acceleration at zero joint
     acceleration, pos[k] its position [m].
-    ``work`` is (n_arms, 17) scratch (``arm_terms``' rows).
+    ``work`` is (n_arms, N_WORK) scratch.
     """
     n_arms = geo.shape[0]
     nv = q.shape[0]
@@ -192,16 +195,17 @@ def world_terms(q, v, geo, inertia, work, m_full, nle, g, jac, acc, pos):
 
 
 @jit
-def constrained_acceleration(q, v, tau, geo, con, radius, inertia, work, out):
+def constrained_acceleration(q, v, tau, geo, con, radius, inertia, work, sol, out):
     """Joint accelerations out [rad/s^2] of the constrained dynamics (module docstring).
 
-    con: (n_arms, N_CON) grip rows; work: (n_arms, 17) scratch; inertia: the wheel's [kg m^2].
+    con: (n_arms, N_CON) grip rows; inertia: the wheel's [kg m^2]; work (n_arms, N_WORK) and
+    sol ``SOLVE_SCRATCH`` scratch (preallocated: nothing is allocated per step).
     """
     n_arms = geo.shape[0]
     theta, theta_dot = q[0], v[0]
     # unconstrained accelerations a0 = M^-1 (tau - nle), per block; keep each arm's M^-1
     out[0] = tau[0] / inertia
-    minv = np.empty((n_arms, 3))
+    minv = work[:, 15:18]
     for k in range(n_arms):
         c = 1 + 2 * k
         w = work[k]
@@ -214,10 +218,11 @@ def constrained_acceleration(q, v, tau, geo, con, radius, inertia, work, out):
         out[c + 1] = i12 * r1 + i22 * r2
     # constraint rows of the held hands: J_c = [-S rim | B dG/dq], rhs = -gamma - K_d phi' - K_p phi
     n_c = 0
-    rows_k = np.empty(4, np.int64)
-    jw = np.empty(4)  # wheel column
-    ja = np.empty((4, 2))  # the hand's arm columns
-    rhs = np.empty(4)
+    rows_k = sol[:, 0]  # the hand of each row
+    jw = sol[:, 1]  # wheel column
+    ja = sol[:, 2:4]  # the hand's arm columns
+    rhs = sol[:, 4]
+    lam = sol[:, 5]
     for k in range(n_arms):
         if con[k, C_HELD] == 0.0:
             continue
@@ -248,11 +253,11 @@ def constrained_acceleration(q, v, tau, geo, con, radius, inertia, work, out):
     if n_c == 0:
         return
     # Delassus D = J_c M^-1 J_c^T (wheel block 1/I_w; arm blocks M^-1)
-    dmat = np.empty((n_c, n_c))
+    dmat = sol[:, 6:10]
     for i in range(n_c):
-        ki = rows_k[i]
+        ki = int(rows_k[i])
         for j in range(n_c):
-            kj = rows_k[j]
+            kj = int(rows_k[j])
             val = jw[i] * jw[j] / inertia
             if ki == kj:
                 i11, i12, i22 = minv[ki, 0], minv[ki, 1], minv[ki, 2]
@@ -271,7 +276,6 @@ def constrained_acceleration(q, v, tau, geo, con, radius, inertia, work, out):
             for m in range(j):
                 s -= dmat[i, m] * dmat[j, m]
             dmat[i, j] = s / dmat[j, j]
-    lam = np.empty(n_c)
     for i in range(n_c):
         s = rhs[i]
         for m in range(i):
@@ -286,7 +290,7 @@ def constrained_acceleration(q, v, tau, geo, con, radius, inertia, work, out):
     fw = 0.0
     for i in range(n_c):
         fw += jw[i] * lam[i]
-        k = rows_k[i]
+        k = int(rows_k[i])
         c = 1 + 2 * k
         f1, f2 = ja[i, 0] * lam[i], ja[i, 1] * lam[i]
         out[c] += minv[k, 0] * f1 + minv[k, 1] * f2

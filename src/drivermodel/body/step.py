@@ -144,14 +144,19 @@ def muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp):
 
 
 @jit
-def body_step_kernel(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, geo, con, work, acc):
-    """One body step of fc[FC_DT] [s] in place (module docstring); returns the wheel angle [rad].
+def body_step_kernel(
+    dt, tau_ext, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, geo, con, work, sol, acc
+):
+    """One body step of dt [s] in place (module docstring), external wheel torque tau_ext
+    [N m] (both also written to fc); returns the wheel angle [rad].
 
-    geo, con: ``planar`` geometry and grip rows; work (n_arms, 17) and acc (nv) scratch.
+    geo, con: ``planar`` geometry and grip rows; work, sol (``planar.N_WORK``,
+    ``SOLVE_SCRATCH``) scratch; acc (nv) the accelerations.
     """
+    fc[FC_DT] = dt
+    fc[FC_TAU_EXT] = tau_ext
     muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp)
-    constrained_acceleration(q, v, tau, geo, con, fc[FC_RADIUS], fc[FC_INERTIA], work, acc)
-    dt = fc[FC_DT]
+    constrained_acceleration(q, v, tau, geo, con, fc[FC_RADIUS], fc[FC_INERTIA], work, sol, acc)
     for i in range(q.shape[0]):  # semi-implicit Euler
         v[i] += acc[i] * dt
         q[i] += v[i] * dt
