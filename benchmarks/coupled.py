@@ -16,11 +16,17 @@ muscles, multibody and vehicle), 30 s from the ego's appearance, two cases:
 
 In the same process, SUMO alone on the same traffic (network, flows, seed, step) for the same
 simulated time. Written: ``rtf`` (simulated s per wall s of the loop, the smaller case),
-``ratio_vs_sumo`` (loop wall / SUMO-alone wall), the loop's stage timers, and a finer breakdown
-from a separately instrumented run (wall time of each component's calls, per call and per
-simulated second): body step (muscle kernel + Pinocchio constraint dynamics), arm control
-(task-space terms + QP), the QP alone, the vehicle step, the decision step, pure pursuit.
-The instrumented run pays ~0.3 us per wrapped call; its totals are not the rtf.
+``ratio_vs_sumo`` (loop wall / SUMO-alone wall), ``rtf_cpu`` (by the process's CPU time, less
+sensitive to a shared machine's load), the loop's stage timers, and the stage table
+(``STAGES``) from a separately instrumented run: wall time of each stage's calls, per call and
+per simulated second: the body step (one compiled call: muscle kernel, constrained multibody,
+integration), the arm control with its task-space terms, QP (piqp) and regrip step, the
+vehicle step, the decision step, the steering law, the driver's trace, every Pinocchio call
+wherever it is made, traffic (SUMO step, perception, moving the ego: the loop's timers) and
+the rest (Python glue: the loop, the driver's own code, recording). The instrumented run pays
+~0.3 us per wrapped call; its totals are not the rtf. ``DRIVERMODEL_BENCH_SRC=<other>/src``
+measures another source tree (e.g. an older checkout) with this same benchmark, so that two
+versions can be compared side by side, run after run.
 ``variants``: the controlled case at cheaper rates (the arm's QP at 20 ms; also the body at
 2 ms), with what each changes in one fixed-seed turn's swing width and time at max intensity.
 """

@@ -36,21 +36,11 @@ from drivermodel.body.params import BodyParams
 from drivermodel.body.paths import MusclePaths
 
 __all__ = [
-    "ACTIVATION_MODELS",
-    "TENDON_MODELS",
-    "MuscleArrays",
-    "MuscleBank",
-    "activation_kernel",
-    "activation_step_analytic",
-    "contraction_kernel",
-    "equilibrium_fibre_length",
-    "muscle_arrays",
-    "f_active_length",
-    "f_passive",
-    "f_tendon",
-    "f_velocity",
+    "ACTIVATION_MODELS", "TENDON_MODELS", "MuscleArrays", "MuscleBank", "activation_kernel",
+    "activation_step_analytic", "contraction_kernel", "equilibrium_fibre_length",
+    "f_active_length", "f_passive", "f_tendon", "f_velocity", "muscle_arrays",
     "thelen_step_time",
-]
+]  # fmt: skip
 
 TENDON_MODELS = {"rigid": 0, "elastic": 1}
 
