@@ -75,7 +75,7 @@ from typing import Any
 
 import numpy as np
 
-from drivermodel.body.body import Body
+from drivermodel.body.body import ELBOW, RIGHT, SHOULDER, Body
 from drivermodel.cognition import DecisionProcess, GapEvidence, get_phenotype
 from drivermodel.drivers.approach import Approach, judge_gap
 from drivermodel.drivers.base import DriverContext
@@ -140,8 +140,6 @@ class CoupledDriver:
             *self._grip_columns(),
         )
         self.phase = "approaching"
-        self.wheel_angle = 0.0
-        self.wheel_rate = 0.0
         self.pedal = -1.0
         self.t_arrive: float | None = None
         self.t_go: float | None = None
@@ -180,6 +178,17 @@ class CoupledDriver:
         self._v_cap = math.inf  # [m/s] preview form: the speed the arms can steer at
         self._goal_ahead = 0.0  # [rad] preview form: the wheel angle the path needs next
         self._i_preview = 0
+
+    # ---------------------------------------------------------------------- outputs
+    @property
+    def wheel_angle(self) -> float:
+        """[rad] the steering-wheel angle (the body's, after its last step)."""
+        return self.body.wheel_angle
+
+    @property
+    def wheel_rate(self) -> float:
+        """[rad/s] the steering-wheel rate now (no side effect: read when recorded)."""
+        return self.body.wheel_rate
 
     # ---------------------------------------------------------------------- helpers
     def _activation_difference(self) -> float:
@@ -274,7 +283,7 @@ class CoupledDriver:
             r = abs(self.x_rel) / p.x_full  # the decision's magnitude (go_reference units)
             level = p.posture_levels[0 if r < 1 / 3 else (1 if r < 2 / 3 else 2)]
             self.wheel_target = level * self._turn_wheel
-            self.body.set_joint_target(self.body.posture_for_wheel(self.wheel_target)[0])
+            self.body.set_joint_target(self.body.posture_for_wheel(self.wheel_target)[RIGHT])
         if self._i_arm % self._n_arm == 0:  # the arm's controller at its own rate
             self.body.control(self._sat)
             if self.body.qp_fallback:
@@ -325,8 +334,7 @@ class CoupledDriver:
         """Advance the body one step against the tyres' self-aligning torque [N m]; return
         the steering-wheel angle [rad]."""
         self._sat = self_aligning_torque
-        w = self.wheel_angle = self.body.step(dt, self_aligning_torque)
-        return w
+        return self.body.step(dt, self_aligning_torque)
 
     def integrate(self, vehicle: Vehicle, dt: float, n: int) -> None:
         """The body and the vehicle together at every body step: the wheel the arms turn
@@ -338,7 +346,7 @@ class CoupledDriver:
 
     def trace(self) -> dict[str, Any]:
         b = self.body
-        q_des = b.q_des
+        q_des, q_arm = b.q_des, b.arm_q
         row = {
             "dv": self.ddm.x,
             "drift": self.ddm.drift,
@@ -349,13 +357,12 @@ class CoupledDriver:
             "x_rel": self.x_rel,
             "attending": self.ddm.attending,
             "wheel_target": self.wheel_target,
-            "q_shoulder": float(b.q[1]),
-            "q_elbow": float(b.q[2]),
-            "q_des_shoulder": float(q_des[0, 0]),
-            "q_des_elbow": float(q_des[0, 1]),
+            "q_shoulder": float(q_arm[RIGHT, SHOULDER]),  # [rad] the right arm's
+            "q_elbow": float(q_arm[RIGHT, ELBOW]),
+            "q_des_shoulder": float(q_des[RIGHT, SHOULDER]),
+            "q_des_elbow": float(q_des[RIGHT, ELBOW]),
             "qp_fallback": b.qp_fallback,
         }
-        self.wheel_rate = b.wheel_rate
         for name, a in zip(b.muscle_names, b.activations, strict=True):
             row[f"act_{name}"] = float(a)
         tags = ("r", "l")[: b.n_arms]
