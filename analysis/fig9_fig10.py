@@ -30,11 +30,6 @@ import numpy as np  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "src"))
-from drivermodel.drivers.coupled_metrics import (  # noqa: E402
-    swing_width,
-    time_at_max_intensity,
-    turn_rows,
-)
 from drivermodel.plotting import load_run  # noqa: E402
 
 EXAGGERATION = 10.0  # [-] lateral offsets drawn this many times larger (dashed, Fig 10)
@@ -98,7 +93,7 @@ def fig9(runs: dict[str, Path], out: Path) -> Path:
         summary, ts, _, _ = load_run(run)
         t_go = summary.get("t_go")
         t = ts["t"].to_numpy() - (t_go or 0.0)
-        turning = turn_rows(ts)
+        turning = ts[ts["phase"] == "turning"]
         t_exit = turning["t"].max() - (t_go or 0.0) if len(turning) else None
         t_end = max(t_end, t_exit or 0.0)
         ax = axes[0, j]
@@ -141,8 +136,8 @@ def fig10(runs: dict[str, Path], out: Path) -> Path:
     geo = None
     for preset, run in runs.items():
         summary, ts, _, geo = load_run(run)
-        turning = turn_rows(ts)
-        sw, tm = swing_width(ts), time_at_max_intensity(ts)
+        turning = ts[ts["phase"] == "turning"]
+        sw, tm = summary["swing_out"], summary["time_at_max_intensity"]
         moving = ts[ts["phase"] != "waiting"]
         label = f"{preset}: swing {sw:.3f} m, at max {tm:.2f} s"
         ax.plot(moving["x"], moving["y"], color=COLOURS[preset], lw=1.6, label=label)

@@ -51,7 +51,7 @@ sys.path.insert(0, SRC)
 
 from drivermodel.scenario import load_scenario  # noqa: E402
 from drivermodel.sim import run_scenario  # noqa: E402
-from drivermodel.sim.run import traffic_config  # noqa: E402
+from drivermodel.sim.build import traffic_config  # noqa: E402
 from drivermodel.traffic.reference import sumo_alone_wall_time  # noqa: E402
 
 SCENARIO = REPO / "scenarios" / "coupled_twoway.toml"

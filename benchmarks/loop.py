@@ -29,7 +29,7 @@ from pathlib import Path
 
 from drivermodel.scenario import load_scenario
 from drivermodel.sim import run_scenario
-from drivermodel.sim.run import traffic_config
+from drivermodel.sim.build import traffic_config
 from drivermodel.traffic.reference import sumo_alone_wall_time
 
 REPO = Path(__file__).resolve().parents[1]

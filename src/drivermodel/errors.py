@@ -50,10 +50,6 @@ def unknown_field(name: str, accepted: Any, where: str = "") -> str:
     return f"{head}{did_you_mean(name, names)}; accepted: {', '.join(names)}"
 
 
-class RunFailed(Exception):
-    """A run that started but could not finish; its status is recorded in the run folder."""
-
-
 def _dotted(loc: tuple[Any, ...]) -> str:
     out = ""
     for part in loc:

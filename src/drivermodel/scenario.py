@@ -39,8 +39,6 @@ from drivermodel.io import file_digest, read_toml
 from drivermodel.rates import substeps, whole_ratio
 from drivermodel.traffic.config import MAX_FLOW, MIN_FLOW, Ego, Flow, Trial, Vehicle, VType
 
-#: the shipped network variants, each a folder under ``sumo_net/``
-NETWORK_VARIANTS = ("allway_stop", "twoway_stop", "priority")
 NET_FILE_NAME = "intersection.net.xml"
 
 #: every float anywhere in a scenario is finite and of magnitude below this
@@ -422,49 +420,17 @@ def _check_semantics(s: Scenario, file: Path | None) -> None:
 
 
 # --------------------------------------------------------------------------------------
-def _toml_value(v: Any) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        if math.isnan(v):
-            return "nan"
-        return repr(v)
-    if isinstance(v, str):
-        return json.dumps(v)
-    if isinstance(v, list | tuple):
-        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+def _without_none(v: Any) -> Any:
+    """``v`` with None values left out of its tables (TOML has no null)."""
     if isinstance(v, dict):
-        return "{ " + ", ".join(f"{_key(k)} = {_toml_value(x)}" for k, x in v.items()) + " }"
-    raise TypeError(f"cannot write {type(v).__name__} to TOML")
+        return {k: _without_none(x) for k, x in v.items() if x is not None}
+    if isinstance(v, list | tuple):
+        return [_without_none(x) for x in v]
+    return v
 
 
-def _key(k: str) -> str:
-    return k if k.replace("_", "").replace("-", "").isalnum() else json.dumps(k)
+def _dump_toml(data: dict[str, Any]) -> str:
+    """The resolved scenario as TOML (tomli-w; None values are left out)."""
+    import tomli_w
 
-
-def _dump_toml(data: dict[str, Any], prefix: str = "") -> str:
-    """Minimal TOML writer for the resolved scenario (None values are left out)."""
-    scalars, tables, arrays = [], [], []
-    for k, v in data.items():
-        if v is None:
-            continue
-        if isinstance(v, dict):
-            tables.append((k, v))
-        elif isinstance(v, list | tuple) and v and all(isinstance(x, dict) for x in v):
-            arrays.append((k, v))
-        else:
-            scalars.append(f"{_key(k)} = {_toml_value(v)}")
-    out = "\n".join(scalars)
-    for k, v in tables:
-        name = f"{prefix}{_key(k)}"
-        body = _dump_toml(v, prefix=name + ".")
-        out += f"\n\n[{name}]\n{body}" if body.strip() else f"\n\n[{name}]"
-    for k, items in arrays:
-        name = f"{prefix}{_key(k)}"
-        for item in items:
-            out += f"\n\n[[{name}]]\n" + _dump_toml(item, prefix=name + ".")
-    return out.strip() + "\n" if not prefix else out.strip()
+    return tomli_w.dumps(_without_none(data))

@@ -17,7 +17,6 @@ import pytest
 
 from _support import REPO
 from drivermodel.drivers import validate_driver
-from drivermodel.drivers.coupled_metrics import swing_width, time_at_max_intensity
 from drivermodel.errors import InputError
 from drivermodel.scenario import load_scenario
 from drivermodel.sim import run_scenario
@@ -120,6 +119,26 @@ def finding_runs(tmp_path_factory) -> dict[str, tuple[dict, pd.DataFrame]]:
     }
 
 
+def outward_swing(ts: pd.DataFrame, turn: str = "left") -> float:
+    """[m] the largest outward deviation (to the right of a left turn) of the trace's own
+    lateral offset while turning: the independent check of the metrics' ``swing_out``."""
+    rows = ts[ts["phase"] == "turning"]
+    if rows.empty:
+        return float("nan")
+    off = rows["lateral_offset"].to_numpy()
+    return float(max(np.max(-off if turn == "left" else off), 0.0))
+
+
+def time_at_max_intensity(ts: pd.DataFrame, threshold: float = 1.0 - 1e-9) -> float:
+    """[s] time with the go signal at 1 while turning, counted from the trace's samples: the
+    independent check of the driver's own ``time_at_max_intensity``."""
+    rows = ts[ts["phase"] == "turning"]
+    if len(rows) < 2:
+        return 0.0
+    dt = float(np.median(np.diff(rows["t"].to_numpy())))
+    return float(np.count_nonzero(rows["go_signal"].to_numpy() >= threshold) * dt)
+
+
 def test_fixed_seed_runs_turn_into_the_exit_lane(finding_runs) -> None:
     for preset, (s, ts) in finding_runs.items():
         assert s["status"] == "ok" and s["went"], preset
@@ -127,18 +146,18 @@ def test_fixed_seed_runs_turn_into_the_exit_lane(finding_runs) -> None:
         assert s["accepted_gap_tta"] is not None  # a moving foe's gap: the gap matters
         # the run metrics' outward swing and the driver's time at max intensity agree with
         # the ones from the time series
-        assert s["swing_out"] == pytest.approx(swing_width(ts), abs=0.02)
+        assert s["swing_out"] == pytest.approx(outward_swing(ts), abs=0.02)
         assert s["time_at_max_intensity"] == pytest.approx(time_at_max_intensity(ts), abs=0.11)
 
 
 def test_fixed_seed_aggressive_swings_wider_than_conservative(finding_runs) -> None:
-    sw = {p: swing_width(ts) for p, (_, ts) in finding_runs.items()}
+    sw = {p: outward_swing(ts) for p, (_, ts) in finding_runs.items()}
     assert sw["aggressive-weak"] > sw["conservative-weak"] + 0.05, sw
     assert sw["aggressive-strong"] > sw["conservative-strong"], sw
 
 
 def test_fixed_seed_strong_coupling_swings_wider(finding_runs) -> None:
-    sw = {p: swing_width(ts) for p, (_, ts) in finding_runs.items()}
+    sw = {p: outward_swing(ts) for p, (_, ts) in finding_runs.items()}
     assert sw["conservative-strong"] > sw["conservative-weak"] + 0.05, sw
     assert sw["aggressive-strong"] > sw["aggressive-weak"], sw
     # the mechanism: the coupling adds drift during the turn (left-turn muscles work)

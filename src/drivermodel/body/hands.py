@@ -73,7 +73,7 @@ class Hands:
         return pin.SE3(np.eye(3), np.array([r * math.cos(psi), r * math.sin(psi), 0.0]))
 
     def _set_active(self) -> None:
-        """The holding hands' grips into the constrained dynamics (DESIGN: Regrip)."""
+        """The holding hands' grips into the constrained dynamics (a grip is a constraint)."""
         for k, h in enumerate(self.regrip.hands):
             self._con[k, C_HELD] = 1.0 if h.state in HOLDING else 0.0
 

@@ -2,8 +2,8 @@
 
 A wheel turn beyond what both hands can follow while holding (the planar Arm26 arms reach
 about +/- 1 rad of rim each way from their home grips within Arm26's joint ranges) needs
-regrips, as real drivers make them (DESIGN.md, "Regrip"). Two strategies, a neuromechanical
-phenotype choice:
+regrips, as real drivers make them (1-1.5 turns of the wheel at 16:1 in tight turns). Two
+strategies, a neuromechanical phenotype choice:
 
 - ``hand_over_hand``: each hand may grip anywhere on the arc of the rim that its arm reaches
   within Arm26's joint ranges (a margin inside them); these arcs overlap (right hand about

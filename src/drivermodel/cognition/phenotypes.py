@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import math
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
@@ -64,25 +63,18 @@ class Phenotype:
         return dataclasses.replace(self, model=dataclasses.replace(self.model, **comps))
 
     def to_toml(self, header: str = "") -> str:
-        """The phenotype as a TOML document (readable by :func:`load_phenotype`)."""
-        lines = [f"# {ln}" for ln in header.splitlines()]
-        lines += [f"name = {_toml_str(self.name)}", f"rationale = {_toml_str(self.rationale)}"]
+        """The phenotype as a TOML document (readable by :func:`load_phenotype`), with
+        ``header`` as comment lines above it."""
+        import tomli_w
+
+        doc: dict[str, Any] = {"name": self.name, "rationale": self.rationale}
         for slot in REGISTRIES:
             comp = getattr(self.model, slot)
-            lines += ["", f"[{slot}]", f'type = "{component_kind(slot, comp)}"']
-            for f in dataclasses.fields(comp):
-                lines.append(f"{f.name} = {_toml_float(getattr(comp, f.name))}")
-        return "\n".join(lines) + "\n"
-
-
-def _toml_str(s: str) -> str:
-    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
-def _toml_float(v: float) -> str:
-    if math.isinf(v):
-        return "inf" if v > 0 else "-inf"
-    return repr(float(v))
+            doc[slot] = {"type": component_kind(slot, comp)} | {
+                f.name: float(getattr(comp, f.name)) for f in dataclasses.fields(comp)
+            }
+        comments = "".join(f"# {ln}\n" for ln in header.splitlines())
+        return comments + tomli_w.dumps(doc)
 
 
 def _number(value: Any, source, key) -> float:

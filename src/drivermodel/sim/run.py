@@ -16,24 +16,12 @@ from typing import Any
 import numpy as np
 
 from drivermodel.scenario import Scenario
-from drivermodel.sim.build import build_run, traffic_config, vehicle_params
+from drivermodel.sim.build import build_run
 from drivermodel.sim.loop import BASE_COLUMNS, FOE_COLUMNS, LoopOutcome, simulate
 from drivermodel.sim.recorder import LongRecorder, Recorder
-from drivermodel.sim.run_folder import (
-    RunFolder,
-    base_summary,
-    failure_summary,
-    publish_run_folder,
-)
+from drivermodel.sim.run_folder import RunFolder, base_summary, failure_summary
 
-__all__ = [
-    "RunResult",
-    "publish_run_folder",
-    "run_scenario",
-    "traffic_config",
-    "vehicle_params",
-    "warm_up",
-]
+__all__ = ["RunResult", "run_scenario", "warm_up"]
 
 
 @dataclass(frozen=True)
