@@ -105,14 +105,19 @@ def test_a_fifo_or_device_is_refused_without_blocking(tmp_path, capsys):
 
 
 # ---- slow: the command line itself, hundreds of cases, the valid ones run -----------------
+#: random mutations through the command line in CI (every fixed case runs besides); the
+#: fuller sweep is tests/cli/fuzz_cli.py (e.g. --random 265 --batch-random 88, about an hour)
+N_RANDOM_RUNS, N_RANDOM_BATCHES = 15, 5
+
+
 @pytest.mark.slow
-@pytest.mark.timeout(3600)
+@pytest.mark.timeout(1800)
 def test_fuzz_through_the_command_line(tmp_path):
     from fuzz_cli import run_case
 
-    cases = scenario_cases(300 - 35, seed=1) + batch_cases(100 - 12, seed=1)
-    assert sum(c.kind == "run" for c in cases) >= 300
-    assert sum(c.kind == "batch" for c in cases) >= 100
+    cases = scenario_cases(N_RANDOM_RUNS, seed=1) + batch_cases(N_RANDOM_BATCHES, seed=1)
+    assert sum(c.kind == "run" for c in cases) >= 35 + N_RANDOM_RUNS
+    assert sum(c.kind == "batch" for c in cases) >= 12 + N_RANDOM_BATCHES
     verdicts = {}
     for case in cases:
         verdicts[case.name + case.kind] = (case, run_case(case, tmp_path, timeout=180))
