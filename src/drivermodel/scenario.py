@@ -29,6 +29,7 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    PrivateAttr,
     StrictBool,
     ValidationError,
     field_validator,
@@ -102,9 +103,36 @@ class Run(_Model):
 
 
 class DriverSpec(_Model):
+    """The driver by name and its ``[driver.params]``: the table as written (``params``, what
+    the resolved scenario and the run id hold) and, validated once at load by the driver's
+    own parameter model, the typed parameters the driver is built from (``typed_params``)."""
+
     name: str = "baseline"
-    #: driver-specific parameters, validated by the driver's own parameter model
+    #: driver-specific parameters as written, validated by the driver's own parameter model
     params: dict[str, Any] = Field(default_factory=dict)
+    _typed: BaseModel | None = PrivateAttr(default=None)
+
+    def typed_params(self) -> BaseModel:
+        """The validated parameters (validated here if this spec did not come from a file)."""
+        if self._typed is None:
+            from drivermodel.drivers import validate_driver
+
+            self._typed = validate_driver(self.name, self.params)
+        return self._typed
+
+    def model_copy(self, *, update: dict[str, Any] | None = None, deep: bool = False) -> Any:
+        """A copy; with ``update`` its typed parameters are validated again when asked for."""
+        out = super().model_copy(update=update, deep=deep)
+        if update:
+            out._typed = None
+        return out
+
+    def __eq__(self, other: object) -> bool:  # the typed copy is derived: not compared
+        if not isinstance(other, DriverSpec):
+            return NotImplemented
+        return (self.name, self.params) == (other.name, other.params)
+
+    __hash__ = None  # type: ignore[assignment]  (params is a dict)
 
 
 class Output(_Model):
@@ -416,7 +444,7 @@ def _check_semantics(s: Scenario, file: Path | None) -> None:
     # driver: a registered name, with parameters its own model accepts
     from drivermodel.drivers import validate_driver
 
-    validate_driver(s.driver.name, s.driver.params, file)
+    s.driver._typed = validate_driver(s.driver.name, s.driver.params, file)  # kept: built once
 
 
 # --------------------------------------------------------------------------------------

@@ -84,7 +84,7 @@ BAD = [
     ("[batch]\nscenario = 'BASE'\n[gird]\nx = [1]\n", "gird", "not a section"),
     ("[batch]\nscenario = 'BASE'\nseed = [1]\n", "batch.seed", "not a field of batch"),
     ("[batch]\nname = 'x'\n", "batch.scenario", "base scenario"),
-    ("[batch]\nscenario = 'nope.toml'\n", "batch.scenario", "readable scenario file"),
+    ("[batch]\nscenario = 'nope.toml'\n", "batch.scenario", "cannot read this scenario file"),
     ("[batch]\nscenario = 'BASE'\nseeds = [1, -2]\n", "batch.seeds", "integers >= 0"),
     ("[batch]\nscenario = 'BASE'\nseeds = []\n", "batch.seeds", "non-empty"),
     ("[batch]\nscenario = 'BASE'\nseeds = [1, 1]\n", "batch.seeds", "distinct"),

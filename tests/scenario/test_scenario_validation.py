@@ -141,3 +141,27 @@ def test_cli_unparseable_toml(tmp_path: Path) -> None:
     assert proc.returncode == 2
     assert len(proc.stderr.strip().splitlines()) == 1
     assert "valid TOML" in proc.stderr
+
+
+def test_driver_params_validated_once_and_passed_through(monkeypatch) -> None:
+    """[driver.params] is validated once, at load; the driver is built from that result
+    (``DriverSpec.typed_params``), not from the raw table validated again."""
+    import drivermodel.drivers as drivers
+
+    calls: list[str] = []
+    real = drivers.validate_driver
+
+    def counting(name, params, file=None):  # noqa: ANN001, ANN202
+        calls.append(name)
+        return real(name, params, file)
+
+    monkeypatch.setattr(drivers, "validate_driver", counting)
+    s = load_scenario(SCENARIOS / "coupled_allway.toml")
+    assert calls == ["coupled"]
+    typed = s.driver.typed_params()
+    assert typed is s.driver.typed_params() and calls == ["coupled"]  # not validated again
+    assert typed.preset == s.driver.params.get("preset", typed.preset)
+    # a copy with other parameters gets its own validation; equality ignores the typed copy
+    other = s.driver.model_copy(update={"params": {"preset": "aggressive-strong"}})
+    assert other.typed_params().preset == "aggressive-strong" and len(calls) == 2
+    assert s == load_scenario(SCENARIOS / "coupled_allway.toml")

@@ -64,7 +64,7 @@ def validate_driver(name: str, params: dict[str, Any], file: Path | None = None)
     return typed
 
 
-def make_driver(name: str, params: dict[str, Any], ctx: Any) -> Any:
-    """Build the named driver for one run."""
-    typed = validate_driver(name, params)
-    return _registry()[name].factory(typed, ctx)
+def make_driver(name: str, params: BaseModel, ctx: Any) -> Any:
+    """Build the named driver for one run from its validated parameters
+    (``scenario.DriverSpec.typed_params``)."""
+    return _registry()[name].factory(params, ctx)

@@ -103,7 +103,7 @@ class RunParts:
         from drivermodel.drivers import make_driver
 
         d = self.scenario.driver
-        return make_driver(d.name, d.params, self.driver_context())
+        return make_driver(d.name, d.typed_params(), self.driver_context())
 
     def make_vehicle(self) -> Vehicle:
         """The ego's vehicle where and as fast as SUMO inserted it (after ``traffic.start``)."""
