@@ -85,7 +85,12 @@ STOP_STYLES: dict[str, StopStyle] = {
     "aggressive": StopStyle(
         approach_speed=12.5, stop_speed=2.5, yield_credit=12.0, start_caution=0.0
     ),
-    "distracted": StopStyle(),
+    # credits a road user that yields to it less than the neutral driver (6 s against 8 s):
+    # with its glances away it is less sure the other has seen it. Our choice, set against the
+    # four-way stop (20 seeds): with the neutral 8 s it stalled 3/20 runs; with 6 s, 5/20,
+    # while its gap acceptance at the two-way stop (gaps_twoway.toml) stays one that both
+    # critical-gap estimators describe alike (with 4 s glances instead, they disagreed)
+    "distracted": StopStyle(yield_credit=6.0),
 }
 # the fitted decision phenotypes (cognition/phenotypes/*_fitted.toml) drive like their namesakes
 STOP_STYLES |= {f"{name}_fitted": STOP_STYLES[name] for name in ("conservative", "aggressive")}
