@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import random
 import re
+import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -231,3 +232,15 @@ def batch_cases(n_random: int = 10, seed: int = 0) -> list[Case]:
             text = base + f'\n[grid]\n"{rng.choice(paths)}" = [1.0, {value}]\n'
         c.append(Case(f"random{i}", text.encode(), "bad", "batch"))
     return c
+
+
+def stage(case: Case, root: Path) -> Path:
+    """Write the case into a copy of ``scenarios/`` so its relative paths resolve."""
+    if not (root / "allway_stop.toml").exists():
+        shutil.copytree(SCENARIOS, root, dirs_exist_ok=True)
+    folder = root / "batches" if case.kind == "batch" else root
+    path = folder / f"fuzz_{case.name}.toml"
+    path.write_bytes(case.data)
+    for name, content in (case.extra or {}).items():
+        (folder / name).write_bytes(content)
+    return path

@@ -13,26 +13,13 @@ from __future__ import annotations
 import argparse
 import collections
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from fuzz_cases import SCENARIOS, Case, batch_cases, scenario_cases  # noqa: E402
-
-
-def stage(case: Case, root: Path) -> Path:
-    """Write the case into a copy of ``scenarios/`` so its relative paths resolve."""
-    if not (root / "allway_stop.toml").exists():
-        shutil.copytree(SCENARIOS, root, dirs_exist_ok=True)
-    folder = root / "batches" if case.kind == "batch" else root
-    path = folder / f"fuzz_{case.name}.toml"
-    path.write_bytes(case.data)
-    for name, content in (case.extra or {}).items():
-        (folder / name).write_bytes(content)
-    return path
+from fuzz_cases import Case, batch_cases, scenario_cases, stage  # noqa: E402
 
 
 def command(case: Case, path: Path, out: Path) -> list[str]:

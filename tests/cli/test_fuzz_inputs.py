@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
-from fuzz_cases import SCENARIOS, Case, batch_cases, scenario_cases  # noqa: E402
+from fuzz_cases import SCENARIOS, batch_cases, scenario_cases, stage  # noqa: E402
 
 from drivermodel.batch import load_batch  # noqa: E402
 from drivermodel.cli import main as cli_main
@@ -34,15 +34,6 @@ def root(tmp_path_factory: pytest.TempPathFactory) -> Path:
     root = tmp_path_factory.mktemp("fuzz")
     shutil.copytree(SCENARIOS, root, dirs_exist_ok=True)
     return root
-
-
-def stage(case: Case, root: Path) -> Path:
-    folder = root / "batches" if case.kind == "batch" else root
-    path = folder / f"fuzz_{case.name}.toml"
-    path.write_bytes(case.data)
-    for name, content in (case.extra or {}).items():
-        (folder / name).write_bytes(content)
-    return path
 
 
 def assert_refused(capsys, rc: int, out: Path) -> str:

@@ -114,7 +114,10 @@ class _Bar:
         self.bar.update(state["evaluations"] - self.last)
         self.last = state["evaluations"]
 
-    def close(self) -> None:
+    def __enter__(self) -> _Bar:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
         self.bar.close()
 
 
@@ -161,8 +164,7 @@ def run(args: argparse.Namespace) -> int:
     )
     print(f"fitting {', '.join(free)} ({args.loss}, {args.starts} starts)")
     t0 = time.perf_counter()
-    bar = _Bar("fit", not args.no_progress)
-    try:
+    with _Bar("fit", not args.no_progress) as bar:
         res = fit_phenotype(
             data,
             base=args.base,
@@ -174,8 +176,6 @@ def run(args: argparse.Namespace) -> int:
             name=args.name or args.out.stem,
             progress=bar,
         )
-    finally:
-        bar.close()
     elapsed = time.perf_counter() - t0
     print(
         f"fit ({args.loss}, {args.starts} starts, {res.n_evaluations} evaluations): {elapsed:.1f} s"
@@ -219,11 +219,8 @@ def _run_all(args: argparse.Namespace, free: tuple[str, ...]) -> int:
               window=args.window)  # fmt: skip
     print(f"fitting {', '.join(free)} per participant ({args.loss}, {args.starts} starts)")
     t0 = time.perf_counter()
-    bar = _Bar("fit participants", not args.no_progress, len(subjects))
-    try:
+    with _Bar("fit participants", not args.no_progress, len(subjects)) as bar:
         fits = fit_participants(data, **kw, progress=bar)
-    finally:
-        bar.close()
     print(f"fitted {len(subjects)} participants ({args.loss}, {args.starts} starts each): "
           f"{time.perf_counter() - t0:.1f} s")  # fmt: skip
     fmt = {"float_format": lambda v: f"{v:.3f}"}
@@ -236,11 +233,8 @@ def _run_all(args: argparse.Namespace, free: tuple[str, ...]) -> int:
     cv = None
     if args.cv:
         t0 = time.perf_counter()
-        bar = _Bar("cross-validation", not args.no_progress, len(subjects))
-        try:
+        with _Bar("cross-validation", not args.no_progress, len(subjects)) as bar:
             cv = cross_validate(data, **kw, progress=bar)
-        finally:
-            bar.close()
         print(f"leave-one-participant-out ({time.perf_counter() - t0:.1f} s): RMSE over the "
               "conditions of the left-out participant's p(go) and mean go RT [s], the model "
               "fitted on the others vs the others' raw proportions and mean RTs")  # fmt: skip
