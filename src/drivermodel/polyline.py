@@ -27,6 +27,8 @@ from typing import Literal
 
 import numpy as np
 
+from drivermodel._jit import jit
+
 Ends = Literal["extend", "clamp"]
 _EPS = 1e-12
 
@@ -63,38 +65,24 @@ class Polyline:
         self._ty = (d[:, 1] / seg).tolist()
         self._n = len(self._px) - 1  # number of segments
         # per segment: start x, y, direction dx, dy, squared length, length, start arclength
-        self._segs = [
-            (self._px[i], self._py[i], float(d[i, 0]), float(d[i, 1]), float(self._seg2[i]),
-             math.sqrt(float(self._seg2[i])), self._sl[i])
-            for i in range(self._n)
-        ]  # fmt: skip
+        self._segs = np.ascontiguousarray(
+            np.column_stack(
+                [a[:-1, 0], a[:-1, 1], d[:, 0], d[:, 1], self._seg2, np.sqrt(self._seg2),
+                 self.s[:-1]]
+            )
+        )  # fmt: skip
 
     # ------------------------------------------------------------------ projection
     def project(self, x: float, y: float, ends: Ends = "extend") -> tuple[float, float]:
         """Closest point of the path to (x, y): its arclength ``s`` [m] and the signed lateral
         offset [m] of (x, y) from it (positive = left of the path direction), with the end rule
-        ``ends`` (module docstring). Exact over all segments (no search state), a few
-        microseconds for the ~10-50 vertices of a junction path."""
+        ``ends`` (module docstring). Exact over all segments (no search state), compiled: about
+        a microsecond for the ~10-50 vertices of a junction path, called every control step."""
         extend = ends == "extend"
         if not extend:
             _check_ends(ends)
-        best = math.inf
-        best_s = 0.0
-        best_cross = 0.0
-        last = self._n - 1
-        for i, (ax, ay, dx, dy, l2, length, s0) in enumerate(self._segs):
-            px, py = x - ax, y - ay
-            t = (px * dx + py * dy) / l2
-            if t < 0.0 and (i > 0 or not extend):
-                t = 0.0
-            elif t > 1.0 and (i < last or not extend):
-                t = 1.0
-            qx, qy = px - t * dx, py - t * dy
-            d2 = qx * qx + qy * qy
-            if d2 < best:
-                best, best_s, best_cross = d2, s0 + t * length, dx * py - dy * px
-        lateral = math.copysign(math.sqrt(best), best_cross) if best > 0 else 0.0
-        return best_s, lateral
+        s, lateral = _project(self._segs, float(x), float(y), extend)
+        return s, lateral
 
     def project_many(
         self, points: np.ndarray, ends: Ends = "clamp"
@@ -189,6 +177,31 @@ class Polyline:
             d02 = np.hypot(*(p2 - p0).T)
             k[1:-1] = 2.0 * cross / (d01 * d12 * d02)
         return k
+
+
+@jit
+def _project(segs: np.ndarray, x: float, y: float, extend: bool) -> tuple[float, float]:
+    """Nearest point over every segment (rows of ``Polyline._segs``): (s [m], lateral [m])."""
+    best = math.inf
+    best_s = 0.0
+    best_cross = 0.0
+    last = segs.shape[0] - 1
+    for i in range(segs.shape[0]):
+        ax, ay, dx, dy, l2, length, s0 = (
+            segs[i, 0], segs[i, 1], segs[i, 2], segs[i, 3], segs[i, 4], segs[i, 5], segs[i, 6]
+        )  # fmt: skip
+        px, py = x - ax, y - ay
+        t = (px * dx + py * dy) / l2
+        if t < 0.0 and (i > 0 or not extend):
+            t = 0.0
+        elif t > 1.0 and (i < last or not extend):
+            t = 1.0
+        qx, qy = px - t * dx, py - t * dy
+        d2 = qx * qx + qy * qy
+        if d2 < best:
+            best, best_s, best_cross = d2, s0 + t * length, dx * py - dy * px
+    lateral = math.copysign(math.sqrt(best), best_cross) if best > 0 else 0.0
+    return best_s, lateral
 
 
 def as_polyline(path: Polyline | np.ndarray) -> Polyline:
