@@ -13,14 +13,18 @@ step counts: at most ``MAX_TRAFFIC_STEPS`` traffic steps from the start to the e
 and ``MAX_SUBSTEPS`` body steps per traffic step. Names are short and of a safe character
 set (they become folder names). A file a scenario names (a network, a phenotype file) counts
 by its content in the run id: editing it changes the id, so a stale result is never reused.
+
+This module holds the schema (one model per table) and the two entry points,
+:func:`load_scenario` and :func:`scenario_from_dict`; the raw data's handling before the
+schema (overrides, numbers, paths, TOML) is :mod:`drivermodel.scenario_input`, the checks that
+need more than one field :mod:`drivermodel.scenario_checks`. Their public names are importable
+from here.
 """
 
 from __future__ import annotations
 
-import copy
 import hashlib
 import json
-import math
 import re
 from pathlib import Path
 from typing import Any, Literal
@@ -37,18 +41,44 @@ from pydantic import (
 
 from drivermodel.errors import InputError, from_validation_error, register_models
 from drivermodel.io import file_digest, read_toml
-from drivermodel.rates import substeps, whole_ratio
-from drivermodel.traffic.config import MAX_FLOW, MIN_FLOW, Ego, Flow, Trial, Vehicle, VType
+from drivermodel.rates import substeps
+from drivermodel.scenario_checks import MAX_SUBSTEPS, MAX_TRAFFIC_STEPS, check_scenario
+from drivermodel.scenario_input import (
+    MAX_MAGNITUDE,
+    apply_overrides,
+    check_numbers,
+    dump_toml,
+    find_sumo_net,
+    is_path,
+    resolve_path,
+    resolve_phenotype,
+)
+from drivermodel.traffic.config import Ego, Flow, Trial, Vehicle, VType
+
+__all__ = [
+    "MAX_MAGNITUDE",
+    "MAX_SUBSTEPS",
+    "MAX_TRAFFIC_STEPS",
+    "NAME_RE",
+    "NAME_RULE",
+    "NET_FILE_NAME",
+    "Demand",
+    "DriverSpec",
+    "InputError",
+    "NetworkSpec",
+    "Output",
+    "Rates",
+    "Run",
+    "Scenario",
+    "apply_overrides",
+    "check_numbers",
+    "find_sumo_net",
+    "load_scenario",
+    "scenario_from_dict",
+]
 
 NET_FILE_NAME = "intersection.net.xml"
 
-#: every float anywhere in a scenario is finite and of magnitude below this
-MAX_MAGNITUDE = 1e9
-#: [steps] at most this many traffic steps from t = 0 to the end of a run (insert_time +
-#: duration, at the traffic step): 1 h at 2 ms
-MAX_TRAFFIC_STEPS = 2_000_000
-#: at most this many body steps per traffic step (traffic_step / body_step)
-MAX_SUBSTEPS = 10_000
 #: names (of scenarios and batches) become folder names: this character set, this length
 NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,99}")
 NAME_RULE = "1-100 characters of A-Z a-z 0-9 _ . + -, not starting with . _ + or -"
@@ -167,7 +197,7 @@ class Scenario(_Model):
     def net_file(self) -> Path:
         """The network file, resolved."""
         if self.network.net_file is not None:
-            return _resolve(self.network.net_file, self.source)
+            return resolve_path(self.network.net_file, self.source)
         return find_sumo_net(self.source) / self.network.variant / NET_FILE_NAME
 
     def to_dict(self) -> dict[str, Any]:
@@ -178,14 +208,14 @@ class Scenario(_Model):
 
     def to_toml(self) -> str:
         """The resolved scenario as canonical TOML (loadable again with :func:`load_scenario`)."""
-        return _dump_toml(self.to_dict())
+        return dump_toml(self.to_dict())
 
     def referenced_files(self) -> dict[str, Path]:
         """The files this scenario's result depends on, by dotted field (the network, a
         phenotype file)."""
         files = {"network.net_file": self.net_file}
         phen = self.driver.params.get("phenotype")
-        if isinstance(phen, str) and _is_path(phen):
+        if isinstance(phen, str) and is_path(phen):
             files["driver.params.phenotype"] = Path(phen)
         return files
 
@@ -209,93 +239,18 @@ register_models(Scenario)
 
 
 # --------------------------------------------------------------------------------------
-def find_sumo_net(start: Path | None) -> Path:
-    """The ``sumo_net/`` folder: searched upward from the scenario file, then from the package."""
-    candidates: list[Path] = []
-    if start is not None:
-        candidates += list(Path(start).resolve().parents)
-    candidates += list(Path(__file__).resolve().parents)
-    candidates.append(Path.cwd())
-    for base in candidates:
-        if (base / "sumo_net").is_dir():
-            return base / "sumo_net"
-    raise InputError(start, "network.variant", None, "a sumo_net/ folder beside the scenarios")
-
-
-def _resolve(path: Path, source: Path | None) -> Path:
-    path = Path(path).expanduser()
-    if not path.is_absolute() and source is not None:
-        path = Path(source).resolve().parent / path
-    return path
-
-
-def apply_overrides(data: dict[str, Any], overrides: dict[str, Any] | None) -> dict[str, Any]:
-    """A copy of ``data`` with dotted-path overrides applied, e.g. ``{"run.seed": 3}``."""
-    data = copy.deepcopy(data)
-    for key, value in (overrides or {}).items():
-        node = data
-        parts = key.split(".")
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-            if not isinstance(node, dict):
-                raise InputError(None, key, value, "a dotted path through tables")
-        node[parts[-1]] = value
-    return data
-
-
-def _is_path(value: str) -> bool:
-    """A phenotype given as a file (``x.toml``, ``dir/x``), not a built-in name."""
-    return value.endswith(".toml") or "/" in value or "\\" in value
-
-
-def check_numbers(data: Any, file: str | Path | None, where: str = "") -> None:
-    """Every float in ``data`` (nested tables and arrays) finite and below MAX_MAGNITUDE."""
-    if isinstance(data, dict):
-        for k, v in data.items():
-            check_numbers(v, file, f"{where}.{k}" if where else str(k))
-    elif isinstance(data, list | tuple):
-        for i, v in enumerate(data):
-            check_numbers(v, file, f"{where}[{i}]")
-    elif isinstance(data, float) and not (math.isfinite(data) and abs(data) < MAX_MAGNITUDE):
-        raise InputError(file, where, data, f"a finite number of magnitude below {MAX_MAGNITUDE:g}")
-
-
-def _resolve_phenotype(data: dict[str, Any], source: Path | None) -> dict[str, Any]:
-    """A phenotype file path in ``[driver.params]`` taken relative to the scenario file."""
-    params = (
-        (data.get("driver") or {}).get("params") if isinstance(data.get("driver"), dict) else None
-    )
-    if not isinstance(params, dict):
-        return data
-    phen = params.get("phenotype")
-    if not isinstance(phen, str) or not _is_path(phen) or "\x00" in phen:
-        return data
-    path = _resolve(Path(phen), source)
-    try:
-        from drivermodel.io import check_regular_file
-
-        check_regular_file(path, "phenotype file")
-    except InputError as err:
-        raise InputError(source, "driver.params.phenotype", phen, err.accepted) from None
-    # its encoding and TOML checked safely here (an error inside it names the phenotype file)
-    read_toml(path, "phenotype file")
-    data = copy.deepcopy(data)
-    data["driver"]["params"]["phenotype"] = str(path.resolve())
-    return data
-
-
 def scenario_from_dict(
     data: dict[str, Any], source: Path | None = None, overrides: dict[str, Any] | None = None
 ) -> Scenario:
     """Validate plain data (as read from TOML) into a :class:`Scenario`."""
     data = apply_overrides(data, overrides)
     check_numbers(data, source)
-    data = _resolve_phenotype(data, source)
+    data = resolve_phenotype(data, source)
     try:
         scenario = Scenario.model_validate({**data, "source": source})
     except ValidationError as err:
         raise from_validation_error(err, source) from None
-    _check_semantics(scenario, source)
+    check_scenario(scenario, source)
     return scenario
 
 
@@ -304,161 +259,3 @@ def load_scenario(path: str | Path, overrides: dict[str, Any] | None = None) -> 
     path = Path(path)
     data = read_toml(path, "scenario file")
     return scenario_from_dict(data, source=path, overrides=overrides)
-
-
-# --------------------------------------------------------------------------------------
-def _check_semantics(s: Scenario, file: Path | None) -> None:
-    """Checks that need more than one field: rates, the network's edges, the driver."""
-    # rates: traffic step > control step > body step, each an integer multiple of the next
-    r = s.rates
-    for big, small, name_big, name_small in (
-        (r.traffic_step, r.control_step, "traffic_step", "control_step"),
-        (r.control_step, r.body_step, "control_step", "body_step"),
-    ):
-        if whole_ratio(big, small) is None:
-            raise InputError(
-                file,
-                f"rates.{name_small}",
-                small,
-                f"a step that divides rates.{name_big} = {big} a whole number of times",
-            )
-    if s.run.duration < r.traffic_step:
-        accepted = f">= rates.traffic_step = {r.traffic_step}"
-        raise InputError(file, "run.duration", s.run.duration, accepted)
-    n_traffic = (s.ego.insert_time + s.run.duration + s.run.after_exit) / r.traffic_step
-    if n_traffic > MAX_TRAFFIC_STEPS:
-        raise InputError(
-            file,
-            "rates.traffic_step",
-            r.traffic_step,
-            f"at most {MAX_TRAFFIC_STEPS} traffic steps per run (ego.insert_time + run.duration "
-            f"+ run.after_exit = {s.ego.insert_time + s.run.duration + s.run.after_exit:g} s "
-            f"needs {n_traffic:.0f}): a longer step or a shorter run",
-        )
-    n_sub = r.traffic_step / r.body_step
-    if n_sub > MAX_SUBSTEPS:
-        accepted = f"at most {MAX_SUBSTEPS} body steps per traffic step (this gives {n_sub:.0f})"
-        raise InputError(file, "rates.body_step", r.body_step, accepted)
-    for i, f in enumerate(s.demand.flows):
-        rate = f.veh_per_hour * s.demand.scale
-        if 0 < rate < MIN_FLOW or rate > MAX_FLOW:
-            raise InputError(
-                file,
-                f"demand.flows[{i}].veh_per_hour",
-                f.veh_per_hour,
-                f"0 or {MIN_FLOW:g}..{MAX_FLOW:g} veh/h times demand.scale = {s.demand.scale:g} "
-                f"(this gives {rate:g} veh/h)",
-            )
-
-    # network and edges: a SUMO network (checked safely), then the edges named
-    net = s.net_file
-    field = "network.net_file" if s.network.net_file is not None else "network.variant"
-    if not net.is_file():
-        value = str(s.network.net_file) if s.network.net_file is not None else s.network.variant
-        raise InputError(file, field, value, f"an existing SUMO network (looked for {net})")
-    from drivermodel.traffic.config import exit_edge
-    from drivermodel.traffic.netcheck import check_network
-
-    edges = set(check_network(net, file, field).edges)
-    accepted = ", ".join(sorted(e for e in edges if not e.startswith(":")))
-    if s.ego.approach not in edges:
-        raise InputError(file, "ego.approach", s.ego.approach, f"an edge of {net.name}: {accepted}")
-    try:
-        exit_edge(net, s.ego.approach, s.ego.turn)
-    except ValueError:
-        raise InputError(
-            file, "ego.turn", s.ego.turn, f"a movement that exists from {s.ego.approach}"
-        ) from None
-    from drivermodel.traffic.config import read_net
-
-    def approach_length(edge: str) -> float:
-        return float(read_net(net).getEdge(edge).getLength())
-
-    vt_ego = s.ego.vtype
-    room = approach_length(s.ego.approach) - vt_ego.length
-    if s.ego.approach_distance > room:
-        raise InputError(
-            file,
-            "ego.approach_distance",
-            s.ego.approach_distance,
-            f"at most {room:.1f} m (the approach {s.ego.approach} less the ego's length)",
-        )
-    users = [("flows", i, f) for i, f in enumerate(s.demand.flows)]
-    users += [("vehicles", i, v) for i, v in enumerate(s.demand.vehicles)]
-    for table, i, flow in users:
-        where = f"demand.{table}[{i}]"
-        if flow.approach not in edges:
-            raise InputError(
-                file, f"{where}.approach", flow.approach, f"an edge of {net.name}: {accepted}"
-            )
-        try:
-            exit_edge(net, flow.approach, flow.movement)
-        except ValueError:
-            raise InputError(
-                file,
-                f"{where}.movement",
-                flow.movement,
-                f"a movement that exists from {flow.approach}",
-            ) from None
-        if flow.vtype not in s.demand.vtypes:
-            raise InputError(
-                file,
-                f"{where}.vtype",
-                flow.vtype,
-                f"one of demand.vtypes: {', '.join(sorted(s.demand.vtypes))}",
-            )
-        if table == "flows" and flow.end is not None and flow.end <= flow.begin:
-            raise InputError(file, f"{where}.end", flow.end, f"> begin = {flow.begin}")
-        if table == "vehicles" and flow.distance > approach_length(flow.approach):
-            raise InputError(
-                file,
-                f"{where}.distance",
-                flow.distance,
-                f"at most the length of {flow.approach} ({approach_length(flow.approach):.1f} m)",
-            )
-
-    trial = s.demand.trial
-    if trial is not None:
-        if trial.approach not in edges:
-            raise InputError(
-                file, "demand.trial.approach", trial.approach, f"an edge of {net.name}: {accepted}"
-            )
-        if trial.vtype not in s.demand.vtypes:
-            raise InputError(
-                file,
-                "demand.trial.vtype",
-                trial.vtype,
-                f"one of demand.vtypes: {', '.join(sorted(s.demand.vtypes))}",
-            )
-        vt = s.demand.vtypes[trial.vtype]
-        speed = trial.distance / trial.tta
-        if speed > min(vt.max_speed, vt.speed_factor * 13.9 * 1.0001):
-            raise InputError(
-                file,
-                "demand.trial.tta",
-                trial.tta,
-                f"a speed distance/tta = {speed:.1f} m/s within vtype {trial.vtype!r}'s "
-                "max_speed and speed_factor x the lane's 13.9 m/s",
-            )
-
-    # driver: a registered name, with parameters its own model accepts
-    from drivermodel.drivers import validate_driver
-
-    s.driver._typed = validate_driver(s.driver.name, s.driver.params, file)  # kept: built once
-
-
-# --------------------------------------------------------------------------------------
-def _without_none(v: Any) -> Any:
-    """``v`` with None values left out of its tables (TOML has no null)."""
-    if isinstance(v, dict):
-        return {k: _without_none(x) for k, x in v.items() if x is not None}
-    if isinstance(v, list | tuple):
-        return [_without_none(x) for x in v]
-    return v
-
-
-def _dump_toml(data: dict[str, Any]) -> str:
-    """The resolved scenario as TOML (tomli-w; None values are left out)."""
-    import tomli_w
-
-    return tomli_w.dumps(_without_none(data))
