@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from pydantic import ValidationError
 
 from drivermodel.cognition import (
     BoundCollapsingLinear,
@@ -20,7 +21,6 @@ from drivermodel.cognition import (
     StartVariable,
     solve_fpt,
 )
-from drivermodel.cognition._validate import ParameterError
 
 
 def test_collapsing_tta_with_k0_is_fixed_bound():
@@ -132,7 +132,7 @@ def test_ndt_kernels_sum_to_one_with_right_mean():
     ],
 )
 def test_invalid_parameters_rejected(make):
-    with pytest.raises(ParameterError):
+    with pytest.raises(ValidationError):
         make()
 
 

@@ -7,13 +7,13 @@ Contract: ``height(t, tta) -> float`` (one step, plain floats) and ``height_arra
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from pydantic import ValidationInfo, field_validator
+from pydantic.dataclasses import dataclass
 
-from drivermodel.cognition._validate import check
-from drivermodel.cognition.registry import Component
+from drivermodel.cognition.registry import Component, Finite, NonNegative, Positive
 
 
 @dataclass(frozen=True)
@@ -22,10 +22,7 @@ class BoundFixed(Component, slot="bound", kind="fixed"):
 
     fittable = {"b": (0.1, 3.0)}  # [-]
 
-    b: float = 1.0  # [-]
-
-    def __post_init__(self) -> None:
-        check(self, "b", 0 < self.b < math.inf, "expected a number > 0")
+    b: Positive = 1.0  # [-]
 
     def height(self, t: float, tta: float) -> float:
         return self.b
@@ -43,14 +40,9 @@ class BoundCollapsingTTA(Component, slot="bound", kind="collapsing_tta"):
 
     fittable = {"b0": (0.3, 3.0), "k": (0.0, 2.0), "tta_crit": (2.0, 8.0)}  # [-, 1/s, s]
 
-    b0: float = 0.90  # [-] bound at large TTA
-    k: float = 0.29  # [1/s] steepness of the collapse
-    tta_crit: float = 4.15  # [s] TTA at which the bound is b0/2
-
-    def __post_init__(self) -> None:
-        check(self, "b0", 0 < self.b0 < math.inf, "expected a number > 0")
-        check(self, "k", 0 <= self.k < math.inf, "expected a number >= 0 [1/s]")
-        check(self, "tta_crit", math.isfinite(self.tta_crit), "expected a finite number [s]")
+    b0: Positive = 0.90  # [-] bound at large TTA
+    k: NonNegative = 0.29  # [1/s] steepness of the collapse
+    tta_crit: Finite = 4.15  # [s] TTA at which the bound is b0/2
 
     def height(self, t: float, tta: float) -> float:
         if self.k == 0.0:  # also for tta = inf (0 * inf)
@@ -73,14 +65,17 @@ class BoundCollapsingLinear(Component, slot="bound", kind="collapsing_linear"):
 
     fittable = {"b0": (0.3, 3.0), "rate": (0.0, 2.0)}  # [-, 1/s]
 
-    b0: float = 1.0  # [-] bound at t = 0
-    rate: float = 0.2  # [1/s] collapse rate
-    b_min: float = 0.05  # [-] floor, > 0
+    b0: Positive = 1.0  # [-] bound at t = 0
+    rate: NonNegative = 0.2  # [1/s] collapse rate
+    b_min: Positive = 0.05  # [-] floor, in (0, b0]
 
-    def __post_init__(self) -> None:
-        check(self, "b0", 0 < self.b0 < math.inf, "expected a number > 0")
-        check(self, "rate", 0 <= self.rate < math.inf, "expected a number >= 0 [1/s]")
-        check(self, "b_min", 0 < self.b_min <= self.b0, "expected a number in (0, b0]")
+    @field_validator("b_min")
+    @classmethod
+    def _floor_below_start(cls, b_min: float, info: ValidationInfo) -> float:
+        b0 = info.data.get("b0")  # absent if b0 itself was rejected
+        if b0 is not None and b_min > b0:
+            raise ValueError(f"a number in (0, b0 = {b0}]")
+        return b_min
 
     def height(self, t: float, tta: float) -> float:
         b = self.b0 - self.rate * t

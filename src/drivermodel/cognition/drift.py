@@ -13,14 +13,15 @@ The external additive input (body -> cognition coupling) is an argument of the s
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from pydantic import Field
+from pydantic.dataclasses import dataclass
 
-from drivermodel.cognition._validate import check
 from drivermodel.cognition.evidence import GapEvidence
-from drivermodel.cognition.registry import Component
+from drivermodel.cognition.registry import Component, Finite, NonNegative, Positive, UnitInterval
 
 
 class _AlwaysAttending:
@@ -42,10 +43,7 @@ class DriftConstant(_AlwaysAttending, Component, slot="drift", kind="constant"):
 
     fittable = {"drift": (-20.0, 20.0)}  # [1/s]
 
-    drift: float = 0.0  # [1/s]
-
-    def __post_init__(self) -> None:
-        check(self, "drift", math.isfinite(self.drift), "expected a finite number [1/s]")
+    drift: Finite = 0.0  # [1/s]
 
     def rate(self, t: float, ev: GapEvidence) -> float:
         return float(self.rate_array(t, ev.tta, ev.distance, ev.right_of_way))
@@ -67,18 +65,12 @@ class DriftGap(_AlwaysAttending, Component, slot="drift", kind="gap"):
 
     fittable = {"alpha": (0.1, 5.0), "beta": (0.0, 1.0), "theta": (4.0, 20.0)}  # [1/s^2, s/m, s]
 
-    alpha: float = 1.14  # [1/s^2] evidence gain per second of gap
-    beta: float = 0.042  # [s/m] weight of distance relative to TTA
-    theta: float = 9.89  # [s] generalised gap at which the evidence is neutral
-    gap_cap: float = 20.0  # [s] saturation of TTA + beta d (inf: no conflicting road user)
-    row_gap: float = 2.0  # [s] extra gap credited when the ego has the right of way
-
-    def __post_init__(self) -> None:
-        check(self, "alpha", math.isfinite(self.alpha), "expected a finite number [1/s^2]")
-        check(self, "beta", math.isfinite(self.beta), "expected a finite number [s/m]")
-        check(self, "theta", math.isfinite(self.theta), "expected a finite number [s]")
-        check(self, "gap_cap", self.gap_cap > 0, "expected a number > 0 [s]")
-        check(self, "row_gap", math.isfinite(self.row_gap), "expected a finite number [s]")
+    alpha: Finite = 1.14  # [1/s^2] evidence gain per second of gap
+    beta: Finite = 0.042  # [s/m] weight of distance relative to TTA
+    theta: Finite = 9.89  # [s] generalised gap at which the evidence is neutral
+    #: [s] saturation of TTA + beta d (inf: no conflicting road user), > 0
+    gap_cap: Annotated[float, Field(gt=0)] = 20.0
+    row_gap: Finite = 2.0  # [s] extra gap credited when the ego has the right of way
 
     def rate(self, t: float, ev: GapEvidence) -> float:
         return float(self.rate_array(t, ev.tta, ev.distance, ev.right_of_way))
@@ -117,19 +109,11 @@ class DriftAttentionGated(DriftGap, kind="attention_gated"):
 
     fittable = DriftGap.fittable | {"lapse_rate": (0.0, 5.0), "lapse_duration": (0.05, 10.0)}
 
-    lapse_rate: float = 0.5  # [1/s] rate at which lapses start while attending
-    lapse_duration: float = 0.8  # [s] mean duration of a lapse
-    lapse_noise: float = 1.0  # [-] factor on the noise during a lapse (0: the sampling pauses)
-    start_lapsed: float = 0.0  # [-] probability that a decision starts in a lapse
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        check(self, "lapse_rate", 0 <= self.lapse_rate < math.inf, "expected a number >= 0 [1/s]")
-        check(
-            self, "lapse_duration", 0 < self.lapse_duration < math.inf, "expected a number > 0 [s]"
-        )
-        check(self, "lapse_noise", 0 <= self.lapse_noise <= 1, "expected a number in [0, 1]")
-        check(self, "start_lapsed", 0 <= self.start_lapsed <= 1, "expected a number in [0, 1]")
+    lapse_rate: NonNegative = 0.5  # [1/s] rate at which lapses start while attending
+    lapse_duration: Positive = 0.8  # [s] mean duration of a lapse
+    #: [-] factor on the noise during a lapse (0: the sampling pauses)
+    lapse_noise: UnitInterval = 1.0
+    start_lapsed: UnitInterval = 0.0  # [-] probability that a decision starts in a lapse
 
     def lapse_rates(self) -> tuple[float, float]:
         """(rate attending -> lapsed [1/s], rate lapsed -> attending [1/s])."""

@@ -7,15 +7,12 @@ decision-time density on a grid (mass at negative delays is put in bin 0).
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
-
 import numpy as np
 from numpy.typing import NDArray
+from pydantic.dataclasses import dataclass
 from scipy.special import ndtr
 
-from drivermodel.cognition._validate import check
-from drivermodel.cognition.registry import Component
+from drivermodel.cognition.registry import Component, NonNegative, Positive
 
 
 @dataclass(frozen=True)
@@ -24,10 +21,7 @@ class NdtFixed(Component, slot="ndt", kind="fixed"):
 
     fittable = {"t_nd": (0.05, 1.0)}  # [s]
 
-    t_nd: float = 0.3  # [s]
-
-    def __post_init__(self) -> None:
-        check(self, "t_nd", 0 <= self.t_nd < math.inf, "expected a number >= 0 [s]")
+    t_nd: NonNegative = 0.3  # [s]
 
     def sample(self, rng: np.random.Generator) -> float:
         return self.t_nd
@@ -53,12 +47,8 @@ class NdtGaussian(Component, slot="ndt", kind="gaussian"):
 
     fittable = {"mu": (0.05, 1.0), "sigma": (0.005, 0.3)}  # [s]
 
-    mu: float = 0.365  # [s] mean
-    sigma: float = 0.057  # [s] standard deviation, > 0
-
-    def __post_init__(self) -> None:
-        check(self, "mu", 0 <= self.mu < math.inf, "expected a number >= 0 [s]")
-        check(self, "sigma", 0 < self.sigma < math.inf, "expected a number > 0 [s]")
+    mu: NonNegative = 0.365  # [s] mean
+    sigma: Positive = 0.057  # [s] standard deviation, > 0
 
     def sample(self, rng: np.random.Generator) -> float:
         return self.mu + self.sigma * rng.standard_normal()

@@ -5,15 +5,12 @@ Contract: ``sigma(t, ev) -> float`` (one step) and ``sigma_array(t)``.
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from pydantic.dataclasses import dataclass
 
-from drivermodel.cognition._validate import check
 from drivermodel.cognition.evidence import GapEvidence
-from drivermodel.cognition.registry import Component
+from drivermodel.cognition.registry import Component, Positive
 
 
 @dataclass(frozen=True)
@@ -21,10 +18,7 @@ class NoiseConstant(Component, slot="noise", kind="constant"):
     """c(t) = c. Not fittable by default: c sets the scale of the decision variable (fixed at 1
     in the published fit); declare it in ``fittable`` of a subclass to fit it."""
 
-    c: float = 1.0  # [1/sqrt(s)]
-
-    def __post_init__(self) -> None:
-        check(self, "c", 0 < self.c < math.inf, "expected a number > 0 [1/sqrt(s)]")
+    c: Positive = 1.0  # [1/sqrt(s)]
 
     def sigma(self, t: float, ev: GapEvidence) -> float:
         return self.c

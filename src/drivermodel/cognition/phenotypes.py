@@ -18,9 +18,10 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from drivermodel.cognition._validate import ParameterError
+from pydantic import ValidationError
+
 from drivermodel.cognition.model import REGISTRIES, DecisionModel, component_kind
-from drivermodel.errors import InputError
+from drivermodel.errors import InputError, from_validation_error
 from drivermodel.io import read_toml
 
 _PACKAGE_DIR = "phenotypes"
@@ -58,8 +59,8 @@ class Phenotype:
         for slot, kw in changes.items():
             try:
                 comps[slot] = dataclasses.replace(getattr(self.model, slot), **kw)
-            except ParameterError as err:
-                raise InputError(source, f"{slot}.{err.field}", err.value, err.accepted) from None
+            except ValidationError as err:
+                raise from_validation_error(err, source, f"{slot}.") from None
         return dataclasses.replace(self, model=dataclasses.replace(self.model, **comps))
 
     def to_toml(self, header: str = "") -> str:
@@ -140,8 +141,8 @@ def phenotype_from_dict(data: dict[str, Any], source: str | Path | None = None) 
             kw[key] = _number(value, source, f"{slot}.{key}")
         try:
             comps[slot] = cls(**kw)
-        except ParameterError as err:
-            raise InputError(source, f"{slot}.{err.field}", err.value, err.accepted) from None
+        except ValidationError as err:
+            raise from_validation_error(err, source, f"{slot}.") from None
     return Phenotype(name=name, rationale=rationale, model=DecisionModel(**comps))
 
 

@@ -3,10 +3,10 @@
 A component class names its slot and its registry name in its class statement and lists the
 bounds of the fields a fit may vary::
 
-    @dataclass(frozen=True)
+    @dataclass(frozen=True)  # pydantic.dataclasses.dataclass
     class BoundCollapsingLinear(Component, slot="bound", kind="collapsing_linear"):
         fittable = {"b0": (0.3, 3.0), "rate": (0.0, 2.0)}
-        b0: float = 1.0
+        b0: Positive = 1.0
         ...
 
 Defining the class registers it (``REGISTRIES[slot][kind]``): phenotype files name it by
@@ -14,11 +14,25 @@ Defining the class registers it (``REGISTRIES[slot][kind]``): phenotype files na
 ``drivermodel fit`` without a hand-written table. A subclass inherits its parent's slot and
 fittable bounds (extend them with ``fittable = Parent.fittable | {...}``); it is registered
 only under a ``kind`` of its own.
+
+A component is a pydantic dataclass: each field's accepted range is declared on its type
+(``Finite``, ``Positive``, ``NonNegative``, ``UnitInterval`` or a ``Field`` of its own; NaN
+never passes), a check across fields is a ``field_validator`` on the later field, and a bad
+value raises pydantic's ``ValidationError``, which a phenotype file's reader turns into the
+one-line input error (``errors.from_validation_error``) as for every other input.
 """
 
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Annotated, Any, ClassVar
+
+from pydantic import Field
+
+#: the accepted ranges of component fields (pydantic constraints)
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+UnitInterval = Annotated[float, Field(ge=0, le=1)]
 
 #: the model's component slots, in phenotype-file order
 SLOTS = ("drift", "bound", "start", "ndt", "noise")

@@ -7,24 +7,21 @@ start y = x(0) / b(0), uniform between them (a point mass when equal), for the g
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+from typing import Annotated
 
 import numpy as np
 from numpy.typing import NDArray
+from pydantic import Field, ValidationInfo, field_validator
+from pydantic.dataclasses import dataclass
 
-from drivermodel.cognition._validate import check
-from drivermodel.cognition.registry import Component
+from drivermodel.cognition.registry import Component, Finite
 
 
 @dataclass(frozen=True)
 class StartFixed(Component, slot="start", kind="fixed"):
     """x(0) = x0 (absolute, must lie between the bounds)."""
 
-    x0: float = 0.0  # [-]
-
-    def __post_init__(self) -> None:
-        check(self, "x0", math.isfinite(self.x0), "expected a finite number")
+    x0: Finite = 0.0  # [-]
 
     def sample(self, rng: np.random.Generator, b: float) -> float:
         return self.x0
@@ -44,10 +41,7 @@ class StartBiased(Component, slot="start", kind="biased"):
 
     fittable = {"bias": (-0.9, 0.9)}  # [-]
 
-    bias: float = 0.0  # [-] in (-1, 1); > 0 toward "go"
-
-    def __post_init__(self) -> None:
-        check(self, "bias", -1 < self.bias < 1, "expected a number in (-1, 1)")
+    bias: Annotated[float, Field(gt=-1, lt=1)] = 0.0  # [-] in (-1, 1); > 0 toward "go"
 
     def sample(self, rng: np.random.Generator, b: float) -> float:
         return self.bias * b
@@ -64,12 +58,16 @@ class StartBiased(Component, slot="start", kind="biased"):
 class StartVariable(Component, slot="start", kind="variable"):
     """x(0) ~ Uniform(b(0) (bias - width/2), b(0) (bias + width/2)) (Ratcliff's s_z)."""
 
-    bias: float = 0.0  # [-] centre, as a fraction of b(0)
-    width: float = 0.2  # [-] full width, as a fraction of b(0)
+    bias: Finite = 0.0  # [-] centre, as a fraction of b(0)
+    width: Annotated[float, Field(ge=0, lt=2)] = 0.2  # [-] full width, as a fraction of b(0)
 
-    def __post_init__(self) -> None:
-        check(self, "width", 0 <= self.width < 2, "expected a number in [0, 2)")
-        check(self, "bias", abs(self.bias) + self.width / 2 < 1, "expected |bias| + width/2 < 1")
+    @field_validator("width")
+    @classmethod
+    def _within_bounds(cls, width: float, info: ValidationInfo) -> float:
+        bias = info.data.get("bias")  # absent if bias itself was rejected
+        if bias is not None and not abs(bias) + width / 2 < 1:
+            raise ValueError(f"a width with |bias| + width/2 < 1 (bias = {bias})")
+        return width
 
     def sample(self, rng: np.random.Generator, b: float) -> float:
         return b * (self.bias + self.width * (rng.random() - 0.5))
