@@ -129,11 +129,23 @@ def test_ndt_kernels_sum_to_one_with_right_mean():
         lambda: DriftAttentionGated(lapse_noise=1.5),
         lambda: DriftAttentionGated(start_lapsed=-0.1),
         lambda: DriftGap(alpha=float("nan")),
+        lambda: DriftGap(gap_cap=0.0),
+        lambda: NdtFixed(t_nd=float("inf")),
+        lambda: BoundCollapsingLinear(b0=1.0, b_min=1.5),
+        lambda: StartVariable(bias=0.95, width=0.2),
+        lambda: StartVariable(width=2.0),
     ],
 )
 def test_invalid_parameters_rejected(make):
     with pytest.raises(ValidationError):
         make()
+
+
+def test_edge_values_accepted():
+    assert DriftGap(gap_cap=float("inf")).gap_cap == float("inf")  # no saturation
+    assert BoundCollapsingLinear(b0=1.0, b_min=1.0).b_min == 1.0
+    assert StartVariable(bias=0.5, width=0.9).width == 0.9
+    assert DriftAttentionGated(lapse_noise=0.0, start_lapsed=1.0).lapse_noise == 0.0
 
 
 def test_select_gap_takes_the_first_arriving_conflicting_road_user():

@@ -83,6 +83,9 @@ def test_toml_round_trip(tmp_path):
         ('name = "x"\n[drift]\ntype = "gap"\nalpah = 1.0\n', "drift.alpah"),
         ('name = "x"\n[bound]\ntype = "fixed"\nb = -1.0\n', "bound.b"),
         ('name = "x"\n[ndt]\ntype = "gaussian"\nmu = "slow"\n', "ndt.mu"),
+        ('name = "x"\n[drift]\ntype = "attention_gated"\nlapse_noise = 1.5\n', "drift.lapse_noise"),
+        ('name = "x"\n[bound]\ntype = "collapsing_linear"\nb0 = 1.0\nb_min = 2.0\n', "bound.b_min"),
+        ('name = "x"\n[start]\ntype = "variable"\nbias = 0.95\nwidth = 0.2\n', "start.width"),
         ('[drift]\ntype = "gap"\n', "name"),
         ('name = "x"\ncolour = "red"\n', "colour"),
         ('name = "x"\n[drift\n', "<file>"),
@@ -96,6 +99,17 @@ def test_bad_files_raise_one_line_input_errors(tmp_path, text, field):
     msg = info.value.one_line()
     assert "\n" not in msg and str(path) in msg
     assert info.value.field == field or (field == "<file>" and info.value.field == "")
+
+
+def test_a_bad_component_value_says_what_is_accepted(tmp_path):
+    # the components' ranges are pydantic constraints; the message is the one every input gets
+    path = tmp_path / "bad.toml"
+    path.write_text('name = "x"\n[bound]\ntype = "collapsing_linear"\nb0 = 1.0\nb_min = 2.0\n')
+    msg = pytest.raises(InputError, load_phenotype, path).value.one_line()
+    assert msg == f"{path}: bound.b_min = 2.0: a number in (0, b0 = 1.0]"
+    with pytest.raises(InputError) as info:
+        get_phenotype("neutral", **{"ndt.sigma": 0.0})
+    assert info.value.one_line() == "<phenotype neutral>: ndt.sigma = 0.0: a number > 0.0"
 
 
 def test_unknown_name_and_missing_file():
