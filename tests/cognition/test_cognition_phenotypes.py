@@ -113,8 +113,8 @@ def test_missing_slots_take_published_defaults(tmp_path):
 
 
 @pytest.mark.parametrize(("name", "subject"), [("conservative", "616"), ("aggressive", "525")])
-def test_fitted_phenotypes_are_the_ends_of_the_participant_fits(name, subject):
-    """Issue 14: ``<name>_fitted`` holds participant <subject>'s 3-parameter fit (alpha, theta,
+def test_shipped_phenotypes_are_the_ends_of_the_participant_fits(name, subject):
+    """Issue 14: the shipped ``<name>`` holds participant <subject>'s 3-parameter fit (alpha, theta,
     b0), as written by ``drivermodel fit --participant all`` in
     analysis/phenotype_candidates/participants_3free, to the 5 digits the file keeps; the
     other parameters are the published group values."""
@@ -122,7 +122,7 @@ def test_fitted_phenotypes_are_the_ends_of_the_participant_fits(name, subject):
     fit = pd.read_csv(folder / "participants.csv", dtype={"subject": str}).set_index("subject")
     ends = fit["p_go_pred"].idxmin(), fit["p_go_pred"].idxmax()
     assert subject == (ends[0] if name == "conservative" else ends[1])
-    got = get_phenotype(f"{name}_fitted").parameters()
+    got = get_phenotype(name).parameters()
     for par, key in (("alpha", "drift.alpha"), ("theta", "drift.theta"), ("b0", "bound.b0")):
         assert got[key] == pytest.approx(fit.loc[subject, par], rel=5e-5), par
     group = get_phenotype("neutral").parameters()

@@ -112,9 +112,21 @@ def test_a_go_into_an_unsafe_gap_is_recorded_as_a_collision(tmp_path: Path) -> N
 # ----------------------------------------------------------------------- one seed
 @pytest.fixture(scope="module")
 def finding_runs(tmp_path_factory) -> dict[str, tuple[dict, pd.DataFrame]]:
+    """The four presets on one seed, with the hand-set ``*_illustrative`` decision phenotypes
+    these single-seed margins were set with (the shipped conservative / aggressive were those
+    until issue 14). The shipped, fitted phenotypes are held to the same findings over 20
+    seeds below (slow) and at the four-way stop (``test_allway_findings.py``)."""
     tmp = tmp_path_factory.mktemp("findings")
     return {
-        p: run(tmp, **{"driver.params.preset": p, "run.seed": FINDING_SEED, "run.duration": 30.0})
+        p: run(
+            tmp,
+            **{
+                "driver.params.preset": p,
+                "driver.params.phenotype": f"{p.partition('-')[0]}_illustrative",
+                "run.seed": FINDING_SEED,
+                "run.duration": 30.0,
+            },
+        )
         for p in PRESETS
     }
 

@@ -1,7 +1,10 @@
 """Driver phenotypes: named, documented parameter sets of the decision model, in TOML.
 
 The built-in phenotypes are the TOML files in ``phenotypes/`` (package data): neutral (the
-published group fit), conservative, aggressive and distracted (illustrative variants of it).
+published group fit), conservative and aggressive (the ends of the spread of the 7 fitted
+participants of the shared left-turn trials), distracted (an illustrative variant of neutral)
+and conservative_illustrative / aggressive_illustrative (hand-set variants of neutral after the
+source paper's Fig 3 description; the shipped conservative / aggressive before 2026-12-19).
 A phenotype file has ``name``, ``rationale`` and one table per component slot (drift, bound,
 start, ndt, noise), each with ``type`` (the registry name) and that component's fields; a
 missing slot takes the published default. Fields are overridable one by one:

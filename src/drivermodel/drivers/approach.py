@@ -92,8 +92,9 @@ STOP_STYLES: dict[str, StopStyle] = {
     # critical-gap estimators describe alike (with 4 s glances instead, they disagreed)
     "distracted": StopStyle(yield_credit=6.0),
 }
-# the fitted decision phenotypes (cognition/phenotypes/*_fitted.toml) drive like their namesakes
-STOP_STYLES |= {f"{name}_fitted": STOP_STYLES[name] for name in ("conservative", "aggressive")}
+# the hand-set decision phenotypes (cognition/phenotypes/*_illustrative.toml) drive like their
+# namesakes
+STOP_STYLES |= {f"{n}_illustrative": STOP_STYLES[n] for n in ("conservative", "aggressive")}
 
 
 def judge_gap(

@@ -24,7 +24,14 @@ REPO = HERE.parents[2]
 CASES = {
     "twoway": (
         "coupled_twoway.toml",
-        {"run.seed": 6, "run.duration": 20.0, "driver.params.preset": "aggressive-strong"},
+        {
+            "run.seed": 6,
+            "run.duration": 20.0,
+            "driver.params.preset": "aggressive-strong",
+            # the decision model these traces were written with (the shipped `aggressive`
+            # until issue 14 replaced it with the fitted end of the participants' spread)
+            "driver.params.phenotype": "aggressive_illustrative",
+        },
     ),
     "tight_left": ("coupled_allway_default_left.toml", {"run.seed": 1, "run.duration": 20.0}),
 }
