@@ -123,7 +123,32 @@ def from_validation_error(
             else:
                 accepted = f"not a field of {where}"
         return InputError(file, field, first.get("input"), accepted)
-    return InputError(file, field, first.get("input"), _accepted(first))
+    accepted = _accepted(first)
+    if first["type"] in _BOUND_ERRORS:
+        accepted = _range(err, loc) or accepted
+    return InputError(file, field, first.get("input"), accepted)
+
+
+_BOUND_ERRORS = ("greater_than_equal", "greater_than", "less_than_equal", "less_than")
+
+
+def _range(err: Any, loc: tuple[Any, ...]) -> str | None:
+    """A field's whole accepted interval (``a number in [0, 1]``) when it is bounded on both
+    sides, where pydantic's error names only the bound the value broke; else None."""
+    info = _fields_of(_model_at(err, loc[:-1])).get(loc[-1]) if loc else None
+    if info is None:
+        return None
+    lo = hi = None
+    for m in info.metadata:
+        for name, side in (("ge", "["), ("gt", "(")):
+            if getattr(m, name, None) is not None:
+                lo = (side, getattr(m, name))
+        for name, side in (("le", "]"), ("lt", ")")):
+            if getattr(m, name, None) is not None:
+                hi = (side, getattr(m, name))
+    if lo is None or hi is None:
+        return None
+    return f"a number in {lo[0]}{lo[1]}, {hi[1]}{hi[0]}"
 
 
 #: pydantic model classes, registered by the modules that validate with them, to list the
@@ -138,27 +163,36 @@ def register_models(root: Any) -> None:
 
 def _known_fields(err: Any, loc: tuple[Any, ...]) -> list[str] | None:
     """The fields of the table at ``loc[:-1]`` of the model ``err`` was raised for."""
-    root = next((m for m in _MODELS if getattr(m, "__name__", "") == err.title), None)
-    if root is None:
-        return None
+    return list(_fields_of(_model_at(err, loc[:-1]))) or None
+
+
+def _fields_of(model: Any) -> dict[str, Any]:
+    """The field infos of a pydantic model or pydantic dataclass ({} for None)."""
+    return getattr(model, "model_fields", None) or getattr(model, "__pydantic_fields__", {})
+
+
+def _model_at(err: Any, path: tuple[Any, ...]) -> Any:
+    """The pydantic model (or dataclass) of the table at ``path`` of the registered model
+    ``err`` was raised for, or None."""
     import typing
 
-    model, skip = root, False
-    for part in loc[:-1]:
+    model = next((m for m in _MODELS if getattr(m, "__name__", "") == err.title), None)
+    skip = False
+    for part in path:
+        if model is None:
+            return None
         if isinstance(part, int):
             continue
         if skip:  # the key of a dict[str, Model] table, e.g. the "car" of demand.vtypes.car
             skip = False
             continue
-        info = getattr(model, "model_fields", {}).get(part)
+        info = _fields_of(model).get(part)
         if info is None:
             return None
         ann = info.annotation
         model = _model_of(ann)
-        if model is None:
-            return None
         skip = typing.get_origin(ann) is dict
-    return list(getattr(model, "model_fields", {})) or None
+    return model
 
 
 def _model_of(annotation: Any) -> Any:
@@ -166,7 +200,7 @@ def _model_of(annotation: Any) -> Any:
     ``dict[str, X]``), or None."""
     import typing
 
-    if hasattr(annotation, "model_fields"):
+    if hasattr(annotation, "model_fields") or hasattr(annotation, "__pydantic_fields__"):
         return annotation
     for arg in typing.get_args(annotation):
         m = _model_of(arg)

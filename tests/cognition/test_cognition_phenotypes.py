@@ -110,6 +110,11 @@ def test_a_bad_component_value_says_what_is_accepted(tmp_path):
     with pytest.raises(InputError) as info:
         get_phenotype("neutral", **{"ndt.sigma": 0.0})
     assert info.value.one_line() == "<phenotype neutral>: ndt.sigma = 0.0: a number > 0.0"
+    # a field bounded on both sides names its whole range, whichever bound was broken
+    for value in (2.0, -0.5):
+        with pytest.raises(InputError) as info:
+            get_phenotype("distracted", **{"drift.lapse_noise": value})
+        assert info.value.one_line().endswith(f"drift.lapse_noise = {value}: a number in [0, 1]")
 
 
 def test_unknown_name_and_missing_file():

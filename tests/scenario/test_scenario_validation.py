@@ -95,7 +95,7 @@ def test_negative_demand(tmp_path: Path) -> None:
     err = _load_edit(tmp_path, lambda d: d["demand"]["flows"][2].update(veh_per_hour=-5))
     assert err.field == "demand.flows[2].veh_per_hour"
     assert err.value == -5
-    assert ">= 0" in err.accepted
+    assert err.accepted == "a number in [0, 3600.0]"  # the whole range, not just the bound broken
 
 
 def test_unknown_field_and_variant(tmp_path: Path) -> None:

@@ -28,6 +28,8 @@ from typing import Annotated, Any, ClassVar
 
 from pydantic import Field
 
+from drivermodel.errors import register_models
+
 #: the accepted ranges of component fields (pydantic constraints)
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
@@ -63,6 +65,7 @@ class Component:
                 raise TypeError(f"{cls.slot} component {kind!r} is already {known.__name__}")
             cls.kind = kind
             REGISTRIES[cls.slot][kind] = cls
+            register_models(cls)  # a bad value's message gives the field's whole range
         for name, (lo, hi) in cls.fittable.items():
             if not lo < hi:
                 raise TypeError(f"{cls.__name__}.fittable[{name!r}]: need lower < upper")
