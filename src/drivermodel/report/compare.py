@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.metrics.thresholds import SafetyThresholds
+from drivermodel.report.batch_folder import finished_runs
 from drivermodel.report.stats import paired_difference
 from drivermodel.report.tables import METRICS, run_events
 
@@ -57,7 +58,7 @@ def paired_comparisons(
     value.
     """
     t = thresholds or SafetyThresholds()
-    done = df[df["status"].isin(["ok", "collision"])]
+    done = finished_runs(df)
     if factor not in cols or "seed" not in done.columns or done[factor].nunique() < 2:
         return pd.DataFrame()
     others = [c for c in cols if c != factor]

@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from drivermodel.report.batch_folder import finished_runs  # noqa: E402
 from drivermodel.report.stats import ecdf  # noqa: E402
 
 _STYLES = ("-", "--", ":", "-.")
@@ -176,7 +177,7 @@ def trajectory_figure(
     (``chosen``, a run id; e.g. the run with the lowest PET) with their start markers. Right:
     the lateral offset from the reference path along the path, per run, where the groups'
     differences (centimetres to decimetres) are visible."""
-    done = df[df["status"].isin(["ok", "collision"])].head(max_runs)
+    done = finished_runs(df).head(max_runs)
     if done.empty:
         return None
     labels = group_label(done, cols)

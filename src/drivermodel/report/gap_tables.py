@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from drivermodel.report.batch_folder import finished_runs
 from drivermodel.report.critical_gap import (
     HCM_CRITICAL_GAP,
     acceptance_curve,
@@ -26,7 +27,7 @@ _TWOWAY_MINOR = {"N2C", "S2C"}
 def hcm_reference(batch_dir: Path, summary: pd.DataFrame) -> tuple[float, str]:
     """The HCM base critical gap [s] of the batch's ego movement, and what it is; nan with the
     reason where HCM's TWSC critical headways do not apply (an all-way stop has none)."""
-    done = summary[summary["status"].isin(["ok", "collision"])]
+    done = finished_runs(summary)
     for _, row in done.iterrows():
         try:
             sc = tomllib.loads((batch_dir / str(row["run_dir"]) / "scenario.toml").read_text())

@@ -41,6 +41,7 @@ import pandas as pd
 from drivermodel.metrics.decision import decision_metrics
 from drivermodel.metrics.params import MetricParams
 from drivermodel.metrics.run_metrics import clean_timeseries
+from drivermodel.report.batch_folder import finished_runs
 
 GAP_COLUMNS = ("foe", "kind", "t_start", "t_end", "size", "tta_at_go", "outcome")
 
@@ -136,7 +137,7 @@ def batch_gaps(batch_dir: Path, summary: pd.DataFrame, group_cols: list[str]) ->
     in the ``attrs["unreadable"]`` of the result)."""
     import json
 
-    done = summary[summary["status"].isin(["ok", "collision"])]
+    done = finished_runs(summary)
     frames, unreadable = [], 0
     for _, row in done.iterrows():
         run = Path(batch_dir) / str(row["run_dir"])

@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.metrics.thresholds import SafetyThresholds
+from drivermodel.report.batch_folder import finished_runs
 from drivermodel.report.stats import bootstrap_mean_ci, wilson_ci
 
 #: the metrics of the table, in order, with their units
@@ -192,7 +193,7 @@ def metrics_table(
     road user, an open road at the go), ``n_missing`` those without a value (nan: e.g. never
     went). No interval from fewer than ``min_n`` values (ci_low, ci_high nan).
     """
-    done = df[df["status"].isin(["ok", "collision"])]
+    done = finished_runs(df)
     cols = group_columns(done) if cols is None else cols
     rows = []
     for key, g in _groups(done, cols):
@@ -238,7 +239,7 @@ def rates_table(
     rows = []
     for key, g in _groups(df, cols):
         key = key if isinstance(key, tuple) else (key,)
-        done = g[g["status"].isin(["ok", "collision"])]
+        done = finished_runs(g)
         row = {**dict(zip(cols, key, strict=True)), "runs": len(g)}
         row["failed"] = int((g["status"] == "failed").sum())
         events = run_events(done, t)

@@ -16,9 +16,10 @@ from pathlib import Path
 import pandas as pd
 
 from drivermodel.errors import InputError
+from drivermodel.report.batch_folder import FINISHED as FINISHED  # re-exported
+from drivermodel.report.batch_folder import finished_runs
 
 VIEWS_DIR = "views"
-FINISHED = ("ok", "collision")
 
 
 def view_file(report_dir: Path, run_id: str) -> Path:
@@ -32,7 +33,7 @@ def write_views(batch_dir: Path, df: pd.DataFrame, report_dir: Path) -> dict[str
     from drivermodel.view import write_view
 
     problems: dict[str, str] = {}
-    for row in df[df["status"].isin(FINISHED)].itertuples():
+    for row in finished_runs(df).itertuples():
         run_dir = batch_dir / str(getattr(row, "run_dir", f"runs/{row.run_id}"))
         try:
             write_view(run_dir, view_file(report_dir, str(row.run_id)))
