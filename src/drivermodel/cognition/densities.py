@@ -24,7 +24,8 @@ The model here: dx = A dt + c dW between -z ("wait", lower) and +z ("go", upper)
 
 from __future__ import annotations
 
-from typing import Literal
+from collections.abc import Callable
+from typing import Literal, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -35,8 +36,21 @@ from drivermodel.cognition.closed_forms import bound_probabilities
 Bound = Literal["upper", "lower"]
 
 
-def _standardise(t, A, z, c, x0, bound: Bound):
+class _Problem(NamedTuple):
+    """A first-passage problem of the model here, at times t, in Navarro & Fuss's lower-bound,
+    unit-noise form (t, v, a, w), with what it was mapped from."""
+
+    t: NDArray  # [s] times, broadcast with the parameters
+    v: NDArray  # [1/s^(1/2)] drift towards the bound asked for, in noise units
+    a: NDArray  # [s^(1/2)] bound separation in noise units
+    w: NDArray  # [-] relative start, 0 at the bound asked for
+    params: tuple[ArrayLike, ArrayLike, ArrayLike, ArrayLike]  # the (A, z, c, x0) given
+    bound: Bound
+
+
+def _standardise(t, A, z, c, x0, bound: Bound) -> _Problem:
     """Map to Navarro & Fuss's lower-bound, unit-noise form: (t, v, a, w)."""
+    params = (A, z, c, x0)
     t, A, z, c, x0 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (t, A, z, c, x0)))
     if bound not in ("upper", "lower"):
         raise ValueError(f"bound must be 'upper' or 'lower', got {bound!r}")
@@ -44,21 +58,38 @@ def _standardise(t, A, z, c, x0, bound: Bound):
         raise ValueError("need |x0| < z and c > 0")
     a = 2.0 * z / c
     if bound == "lower":
-        return t, A / c, a, (x0 + z) / (2.0 * z)
-    return t, -A / c, a, (z - x0) / (2.0 * z)  # mirror x -> -x
+        return _Problem(t, A / c, a, (x0 + z) / (2.0 * z), params, bound)
+    return _Problem(t, -A / c, a, (z - x0) / (2.0 * z), params, bound)  # mirror x -> -x
 
 
-def fpt_density(
-    t: ArrayLike,
-    A: ArrayLike,
-    z: ArrayLike,
-    c: ArrayLike,
-    x0: ArrayLike = 0.0,
-    bound: Bound = "upper",
-    eps: float = 1e-12,
-) -> NDArray:
+def _first_passage(series: Callable[[_Problem, float], NDArray]):
+    """The public function of a series written on the standard form: it takes the model's
+    parameters (dx = A dt + c dW between -z and +z from x0, A [1/s], z, c [1/s^(1/2)]), checks
+    and maps them (:func:`_standardise`), and gives ``series`` the problem and ``eps``."""
+
+    def public(
+        t: ArrayLike,
+        A: ArrayLike,
+        z: ArrayLike,
+        c: ArrayLike,
+        x0: ArrayLike = 0.0,
+        bound: Bound = "upper",
+        eps: float = 1e-12,
+    ) -> NDArray:
+        return series(_standardise(t, A, z, c, x0, bound), eps)
+
+    public.__name__ = public.__qualname__ = series.__name__.removeprefix("_")
+    public.__module__ = series.__module__
+    public.__doc__ = f"""{series.__doc__}
+
+    For dx = A dt + c dW between -z ("lower") and +z ("upper") from x0 (A [1/s], z, x0 [-],
+    c [1/s^(1/2)]; broadcast with t); ``eps`` bounds the truncation error of the series."""
+    return public
+
+
+def _fpt_density(p: _Problem, eps: float) -> NDArray:
     """Defective first-passage density [1/s] at ``bound`` at times t [s] (0 for t <= 0)."""
-    t, v, a, w = _standardise(t, A, z, c, x0, bound)
+    t, v, a, w = p.t, p.v, p.a, p.w
     out = np.zeros(t.shape)
     pos = t > 0
     u = np.where(pos, t / a**2, 1.0)
@@ -98,20 +129,15 @@ def fpt_density(
     return np.maximum(out, 0.0)
 
 
-def fpt_cdf(
-    t: ArrayLike,
-    A: ArrayLike,
-    z: ArrayLike,
-    c: ArrayLike,
-    x0: ArrayLike = 0.0,
-    bound: Bound = "upper",
-    eps: float = 1e-12,
-) -> NDArray:
+fpt_density = _first_passage(_fpt_density)
+
+
+def _fpt_cdf(p: _Problem, eps: float) -> NDArray:
     """Defective first-passage CDF P(T <= t, this bound) at times t [s]; tends to P(bound)."""
-    t, v, a, w = _standardise(t, A, z, c, x0, bound)
-    A_, z_, c_, x0_ = np.broadcast_arrays(*(np.asarray(q, dtype=float) for q in (A, z, c, x0)))
+    t, v, a, w = p.t, p.v, p.a, p.w
+    A_, z_, c_, x0_ = np.broadcast_arrays(*(np.asarray(q, dtype=float) for q in p.params))
     p_up, p_low = bound_probabilities(A_, z_, c_, x0_)
-    p_total = np.broadcast_to(p_low if bound == "lower" else p_up, t.shape)
+    p_total = np.broadcast_to(p_low if p.bound == "lower" else p_up, t.shape)
     out = np.zeros(t.shape)
     pos = t > 0
     tt = np.where(pos, t, 1.0)
@@ -156,3 +182,6 @@ def fpt_cdf(
         )
         out[small] = term.sum(axis=0)
     return np.clip(out, 0.0, p_total)
+
+
+fpt_cdf = _first_passage(_fpt_cdf)

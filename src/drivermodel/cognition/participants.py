@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -64,37 +65,52 @@ class ParticipantFits:
         return self.parameters[cols].agg(["min", "median", "max", "std"]).T
 
 
+@dataclass(frozen=True)
+class FitSettings:
+    """How :func:`fit_participants` and :func:`cross_validate` fit each model (their keyword
+    arguments; :func:`fitting.fit_phenotype`): the parameters ``free`` of ``base``, from
+    ``n_starts`` starts drawn from a Generator seeded by ``seed`` and the participant, by
+    ``loss`` ("nll" or "wls") over the decision ``window`` [s]. ``progress`` is told of every
+    evaluation, with ``subject`` (the participant's index) added."""
+
+    base: str | Path | Phenotype = "neutral"
+    free: tuple[str, ...] = DEFAULT_FREE
+    n_starts: int = 4
+    seed: int = 0
+    loss: str = "nll"
+    window: float = 2.5  # [s]
+    progress: Progress | None = None
+
+    def fit(self, data: TrialData, i: int, stream: int, name: str) -> FitResult:
+        """Fit ``data`` for participant ``i``, the starts drawn from Generator([seed, stream])."""
+        rng = np.random.default_rng([self.seed, stream])
+        return fit_phenotype(
+            data, self.base, self.free, self.n_starts, rng, self.loss, self.window, name=name,
+            progress=_tagged(self.progress, i),
+        )  # fmt: skip
+
+
+def _rms(pred: pd.Series, obs: pd.Series) -> float:
+    """Root mean square of pred - obs over every row."""
+    return float(np.sqrt(np.mean((pred - obs) ** 2)))
+
+
 def _quality(cond: pd.DataFrame) -> dict[str, float]:
     """RMSE over the conditions of p(go) and of the mean go RT [s] (where observed)."""
-    p = float(np.sqrt(np.mean((cond["p_go_pred"] - cond["p_go_obs"]) ** 2)))
+    p = _rms(cond["p_go_pred"], cond["p_go_obs"])
     rt = cond.dropna(subset=["rt_mean_obs"])
-    r = (
-        float(np.sqrt(np.mean((rt["rt_mean_pred"] - rt["rt_mean_obs"]) ** 2)))
-        if len(rt)
-        else np.nan
-    )
+    r = _rms(rt["rt_mean_pred"], rt["rt_mean_obs"]) if len(rt) else np.nan
     return {"p_go_rmse": p, "rt_mean_rmse": r}
 
 
-def fit_participants(
-    data: TrialData,
-    base: str | Path | Phenotype = "neutral",
-    free: tuple[str, ...] = DEFAULT_FREE,
-    n_starts: int = 4,
-    seed: int = 0,
-    loss: str = "nll",
-    window: float = 2.5,
-    progress: Progress | None = None,
-) -> ParticipantFits:
-    """Fit every participant of ``data``; participant i's starts draw from Generator([seed, i]).
-    ``progress`` is told of every evaluation, with ``subject`` (index) added."""
+def fit_participants(data: TrialData, **settings: Any) -> ParticipantFits:
+    """Fit every participant of ``data`` (``settings``: the fields of :class:`FitSettings`);
+    participant i's starts draw from Generator([seed, i])."""
+    fit = FitSettings(**settings)
     phenotypes, rows, conds = {}, [], []
     for i, subj in enumerate(sorted(set(data.subject))):
         part = subset(data, data.subject == subj)
-        res: FitResult = fit_phenotype(
-            part, base, free, n_starts, np.random.default_rng([seed, i]), loss, window,
-            name=f"participant_{subj}", progress=_tagged(progress, i),
-        )  # fmt: skip
+        res = fit.fit(part, i, i, name=f"participant_{subj}")
         phenotypes[subj] = res.phenotype
         cond = res.conditions[CONDITION_COLUMNS].assign(subject=subj)
         conds.append(cond)
@@ -171,17 +187,10 @@ def cv_by_condition(cond: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def cross_validate(
-    data: TrialData,
-    base: str | Path | Phenotype = "neutral",
-    free: tuple[str, ...] = DEFAULT_FREE,
-    n_starts: int = 4,
-    seed: int = 0,
-    loss: str = "nll",
-    window: float = 2.5,
-    progress: Progress | None = None,
-) -> tuple[pd.DataFrame, pd.DataFrame]:
+def cross_validate(data: TrialData, **settings: Any) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Leave-one-participant-out: (per left-out participant RMSEs, per condition predictions).
+    ``settings``: the fields of :class:`FitSettings`; the model without participant i starts
+    from Generator([seed, 1000 + i]).
 
     Per participant: ``rmse_model`` of the model fitted on the others and ``rmse_raw`` of the
     others' raw pooled proportions, both against the left-out participant's observed p(go)
@@ -189,20 +198,18 @@ def cross_validate(
     the mean go RT [s] (``rt_rmse_model``, ``rt_rmse_raw``: the others' pooled mean go RT),
     over the conditions where the left-out participant went at least once.
     """
+    fit = FitSettings(**settings)
     rows, conds = [], []
     for i, subj in enumerate(sorted(set(data.subject))):
         left_out = subset(data, data.subject == subj)
         others = subset(data, data.subject != subj)
-        res = fit_phenotype(
-            others, base, free, n_starts, np.random.default_rng([seed, 1000 + i]), loss, window,
-            name=f"without_{subj}", progress=_tagged(progress, i),
-        )  # fmt: skip
-        cond = condition_table(res.phenotype, left_out, window)[CONDITION_COLUMNS]
+        res = fit.fit(others, i, 1000 + i, name=f"without_{subj}")
+        cond = condition_table(res.phenotype, left_out, fit.window)[CONDITION_COLUMNS]
         cond = cond.merge(raw_proportions(others), on=["tta", "distance"], how="left")
         cond = cond.assign(subject=subj)
         conds.append(cond)
-        rmse_model = float(np.sqrt(np.mean((cond["p_go_pred"] - cond["p_go_obs"]) ** 2)))
-        rmse_raw = float(np.sqrt(np.mean((cond["p_go_raw"] - cond["p_go_obs"]) ** 2)))
+        rmse_model = _rms(cond["p_go_pred"], cond["p_go_obs"])
+        rmse_raw = _rms(cond["p_go_raw"], cond["p_go_obs"])
         rows.append(
             {
                 "subject": subj,
