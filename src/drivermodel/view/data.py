@@ -18,6 +18,8 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.errors import InputError
+from drivermodel.view.events import PET_EVENT_MAX, TTC_EVENT_MAX, conflict_events
+from drivermodel.view.events import pet_time as pet_time  # re-exported
 
 #: the files of a run folder the viewer reads (the README's run-folder contract)
 RUN_FILES = ("summary.json", "timeseries.parquet", "foes.parquet", "geometry.json")
@@ -50,11 +52,6 @@ SERIES_DECIMALS = {
 FLAG_COLUMNS = ("go", "right_of_way", "attending", "qp_fallback")
 #: gap TTA shown up to this [s] (the evidence is capped far below it; inf = no road user)
 TTA_DISPLAY_CAP = 30.0
-#: [s] PETs and TTCs up to these are shown as conflict events (5 s: the upper end of the
-#: thresholds used for PET and TTC in the traffic-conflict literature; the metrics' own
-#: ``pet_critical`` marks the severe ones)
-PET_EVENT_MAX = 5.0
-TTC_EVENT_MAX = 5.0
 
 
 def check_run_dir(run_dir: str | Path) -> Path:
@@ -123,107 +120,6 @@ def _zone_hits(
     return any(bool(rects_hit_polygon(rects, z).any()) for z in zones)
 
 
-def pet_time(ego: list[tuple[float, float]], foe: list[tuple[float, float]]) -> float | None:
-    """When the PET of two occupancy lists of one zone happens [s]: the second road user's
-    entry (or, if they overlap, the later entry); as :func:`drivermodel.metrics.conflict.pet`,
-    the pair of intervals with the smallest PET, None if one list is empty."""
-    best, when = math.inf, None
-    for e_in, e_out in ego:
-        for f_in, f_out in foe:
-            if f_out < e_in:
-                value, t = e_in - f_out, e_in  # foe first, then ego
-            elif e_out < f_in:
-                value, t = f_in - e_out, f_in  # ego first, then foe
-            else:
-                value, t = 0.0, max(e_in, f_in)
-            if value < best:
-                best, when = value, t
-    return when
-
-
-def conflict_events(
-    ts: pd.DataFrame,
-    foes: pd.DataFrame,
-    geometry: dict,
-    summary: dict,
-    pet_max: float = PET_EVENT_MAX,
-    ttc_max: float = TTC_EVENT_MAX,
-) -> list[dict[str, Any]]:
-    """PET, TTC and collision events of the run, from :mod:`drivermodel.metrics`' definitions.
-
-    One PET event per foe and conflict zone that both used (finite PET), placed at the zone's
-    centroid at the time the second road user entered it; one TTC event per foe with a finite
-    minimum TTC, at the time of that minimum, midway between the two; a collision at its time.
-    Only PETs up to ``pet_max`` and TTCs up to ``ttc_max`` [s] are events (a zone used again
-    a minute later is no conflict). ``severe`` marks PET < ``MetricParams.pet_critical`` and
-    collisions.
-    """
-    from drivermodel.metrics.conflict import occupancy
-    from drivermodel.metrics.params import MetricParams
-    from drivermodel.metrics.run_metrics import foe_conflicts
-    from drivermodel.metrics.tracks import foe_tracks
-
-    p = MetricParams()
-    length, width = float(summary["ego_length"]), float(summary["ego_width"])
-    ego, ego_occ, conflicts = foe_conflicts(ts, foes, geometry, length, width, p)
-    zones = {str(z["id"]): np.asarray(z["polygon"], float) for z in geometry["conflict_zones"]}
-    tracks = {t.id: t for t in foe_tracks(foes)}
-    events: list[dict[str, Any]] = []
-    for c in conflicts:
-        for zid, value in c.pet.items():
-            if not value <= pet_max:
-                continue
-            foe_occ = occupancy(tracks[c.foe], zones[zid], p.bisect_tol)
-            t_event = pet_time(ego_occ[zid], foe_occ)
-            if t_event is None:
-                continue
-            cx, cy = zones[zid].mean(axis=0)
-            events.append(
-                {
-                    "kind": "PET",
-                    "t": round(float(t_event), 3),
-                    "value": round(float(value), 3),
-                    "foe": c.foe,
-                    "zone": zid,
-                    "x": round(float(cx), 2),
-                    "y": round(float(cy), 2),
-                    "severe": bool(value < p.pet_critical),
-                }
-            )
-        if c.min_ttc <= ttc_max and math.isfinite(c.t_min_ttc):
-            t = float(c.t_min_ttc)
-            ex, ey, _, _ = ego.pose(np.array([t]))
-            fx, fy, _, _ = tracks[c.foe].pose(np.array([t]))
-            events.append(
-                {
-                    "kind": "TTC",
-                    "t": round(t, 3),
-                    "value": round(float(c.min_ttc), 3),
-                    "foe": c.foe,
-                    "zone": "",
-                    "x": round(float(ex[0] + fx[0]) / 2, 2),
-                    "y": round(float(ey[0] + fy[0]) / 2, 2),
-                    "severe": bool(c.collision),
-                }
-            )
-        if c.collision and math.isfinite(c.t_collision):
-            t = float(c.t_collision)
-            ex, ey, _, _ = ego.pose(np.array([t]))
-            events.append(
-                {
-                    "kind": "collision",
-                    "t": round(t, 3),
-                    "value": None,
-                    "foe": c.foe,
-                    "zone": "",
-                    "x": round(float(ex[0]), 2),
-                    "y": round(float(ey[0]), 2),
-                    "severe": True,
-                }
-            )
-    return sorted(events, key=lambda e: e["t"])
-
-
 def _geometry_payload(geometry: dict) -> dict[str, Any]:
     def pts(a: Any) -> list[list[float]]:
         return np.round(np.asarray(a, float), 2).tolist()
@@ -253,16 +149,11 @@ def _geometry_payload(geometry: dict) -> dict[str, Any]:
     return out
 
 
-def build_payload(run_dir: str | Path, fps: float = 20.0) -> dict[str, Any]:
-    """The viewer's payload of a run folder: frames, ego, foes, series, geometry, events, arms.
-
-    ``fps`` is the display rate [1/s]: frames are recorded samples at most 1/fps apart.
-    Raises :class:`InputError` for a folder that is not a finished run.
-    """
+def _read_run(run_dir: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame, dict, pd.DataFrame]:
+    """A finished run's summary, time series as recorded, foes, geometry and the time series
+    with an ego pose (:func:`~drivermodel.metrics.run_metrics.clean_timeseries`), checked."""
     from drivermodel.metrics.run_metrics import clean_timeseries
-    from drivermodel.view.arms import arm_payload
 
-    run_dir = check_run_dir(run_dir)
     summary = json.loads((run_dir / "summary.json").read_text())
     if summary.get("status") == "failed":
         raise InputError(
@@ -289,45 +180,14 @@ def build_payload(run_dir: str | Path, fps: float = 20.0) -> dict[str, Any]:
     for key in ("ego_length", "ego_width"):
         if not isinstance(summary.get(key), int | float):
             raise InputError(run_dir / "summary.json", key, summary.get(key), "a length [m]")
-    ts_t = ts["t"].to_numpy(float)
-    foe_t = foes["t"].to_numpy(float) if len(foes) else np.zeros(0)
-    frames = frame_times(ts_t, foe_t, fps)
-    dt_rec = float(np.median(np.diff(ts_t))) if len(ts_t) > 1 else 1.0 / fps
-    tol = 0.5 * min(dt_rec, 1.0 / fps) + 1e-6
-    ei = _nearest_index(np.round(ts_t, 6), frames, tol)
-    have = ei >= 0
-    sel = ts.iloc[np.where(have, ei, 0)].reset_index(drop=True)
+    return summary, raw, foes, geometry, ts
 
-    def per_frame(values: list[Any], fill: Any = None) -> list[Any]:
-        return [v if h else fill for v, h in zip(values, have, strict=True)]
 
-    length, width = float(summary["ego_length"]), float(summary["ego_width"])
-    psi = sel["psi"].to_numpy(float)
-    if {"front_x", "front_y"} <= set(sel.columns):  # the footprint's centre, as metrics.tracks
-        cx = sel["front_x"].to_numpy(float) - 0.5 * length * np.cos(psi)
-        cy = sel["front_y"].to_numpy(float) - 0.5 * length * np.sin(psi)
-    else:
-        cx, cy = sel["x"].to_numpy(float), sel["y"].to_numpy(float)
-    ego = {
-        "length": length,
-        "width": width,
-        "present": [int(h) for h in have],
-        "cx": per_frame(_num(cx, 2)),
-        "cy": per_frame(_num(cy, 2)),
-        "psi": per_frame(_num(psi, 3)),
-        "x": per_frame(_num(sel["x"], 2)),  # [m] centre of gravity (the trail)
-        "y": per_frame(_num(sel["y"], 2)),
-    }
-    series = {c: per_frame(_num(sel[c], d)) for c, d in SERIES_DECIMALS.items() if c in sel}
-    if "gap_tta" in series:
-        tta = sel["gap_tta"].to_numpy(float)
-        series["gap_tta"] = per_frame(_num(np.where(tta > TTA_DISPLAY_CAP, np.nan, tta), 3))
-    flags = {c: per_frame(_flag(sel[c]), 0) for c in FLAG_COLUMNS if c in sel}
-    phases = [str(p) for p in sel["phase"]]
-    names = list(dict.fromkeys(p for p, h in zip(phases, have, strict=True) if h))
-    phase_index = [names.index(p) if h else -1 for p, h in zip(phases, have, strict=True)]
-
-    # foes on the frame grid; role "conflicting" if its footprint ever entered a conflict zone
+def _foes_payload(
+    foes: pd.DataFrame, frames: np.ndarray, geometry: dict
+) -> tuple[list[dict[str, Any]], dict[str, int]]:
+    """The foes on the frame grid, and each foe's index in that list by id; role "conflicting"
+    if its footprint ever entered a conflict zone, "other" if not."""
     zones = [np.asarray(z["polygon"], float) for z in geometry["conflict_zones"]]
     foe_list: list[dict[str, Any]] = []
     ids: dict[str, int] = {}
@@ -370,44 +230,105 @@ def build_payload(run_dir: str | Path, fps: float = 20.0) -> dict[str, Any]:
                     "psi": _num(full["psi"], 3),
                 }
             )
-    judged = sel["gap_foe"] if "gap_foe" in sel else [""] * len(sel)
-    gap = [ids.get(str(g), -1) if h else -1 for g, h in zip(judged, have, strict=True)]
-    for k in set(gap) - {-1}:
-        foe_list[k]["role"] = "conflicting"  # the driver judged its gap
+    return foe_list, ids
 
-    meta_keys = (
-        "run_id",
-        "scenario",
-        "driver",
-        "phenotype",
-        "coupling",
-        "preset",
-        "seed",
-        "status",
-        "message",
-        "network",
-        "t_arrive",
-        "t_go",
-        "wait_time",
-        "decision_time",
-        "accepted_gap_tta",
-        "min_pet",
-        "min_ttc",
-        "max_drac",
-        "collision_sumo",
-        "collision_footprint",
-        "swing_width",
-    )
-    meta = {k: summary.get(k) for k in meta_keys if k in summary}
+
+#: the summary's fields the viewer shows
+META_KEYS = (
+    "run_id",
+    "scenario",
+    "driver",
+    "phenotype",
+    "coupling",
+    "preset",
+    "seed",
+    "status",
+    "message",
+    "network",
+    "t_arrive",
+    "t_go",
+    "wait_time",
+    "decision_time",
+    "accepted_gap_tta",
+    "min_pet",
+    "min_ttc",
+    "max_drac",
+    "collision_sumo",
+    "collision_footprint",
+    "swing_width",
+)
+
+
+def _meta(summary: dict, fps: float, dt_rec: float, columns: list[str]) -> dict[str, Any]:
+    """The run's description: the summary's fields (non-finite numbers as JSON can hold them),
+    the display rate, the recorded step [s] and the recorded columns."""
+    meta = {k: summary.get(k) for k in META_KEYS if k in summary}
     for k, v in list(meta.items()):
         if isinstance(v, float) and not math.isfinite(v):
             meta[k] = None if math.isnan(v) else ("inf" if v > 0 else "-inf")
     meta["fps"] = fps
     meta["recorded_step"] = round(dt_rec, 6)
-    meta["columns"] = list(raw.columns)
+    meta["columns"] = columns
     meta["pet_event_max"], meta["ttc_event_max"] = PET_EVENT_MAX, TTC_EVENT_MAX
+    return meta
+
+
+def build_payload(run_dir: str | Path, fps: float = 20.0) -> dict[str, Any]:
+    """The viewer's payload of a run folder: frames, ego, foes, series, geometry, events, arms.
+
+    ``fps`` is the display rate [1/s]: frames are recorded samples at most 1/fps apart.
+    Raises :class:`InputError` for a folder that is not a finished run.
+    """
+    from drivermodel.view.arms import arm_payload
+
+    run_dir = check_run_dir(run_dir)
+    summary, raw, foes, geometry, ts = _read_run(run_dir)
+    ts_t = ts["t"].to_numpy(float)
+    foe_t = foes["t"].to_numpy(float) if len(foes) else np.zeros(0)
+    frames = frame_times(ts_t, foe_t, fps)
+    dt_rec = float(np.median(np.diff(ts_t))) if len(ts_t) > 1 else 1.0 / fps
+    tol = 0.5 * min(dt_rec, 1.0 / fps) + 1e-6
+    ei = _nearest_index(np.round(ts_t, 6), frames, tol)
+    have = ei >= 0
+    sel = ts.iloc[np.where(have, ei, 0)].reset_index(drop=True)
+
+    def per_frame(values: list[Any], fill: Any = None) -> list[Any]:
+        return [v if h else fill for v, h in zip(values, have, strict=True)]
+
+    length, width = float(summary["ego_length"]), float(summary["ego_width"])
+    psi = sel["psi"].to_numpy(float)
+    if {"front_x", "front_y"} <= set(sel.columns):  # the footprint's centre, as metrics.tracks
+        cx = sel["front_x"].to_numpy(float) - 0.5 * length * np.cos(psi)
+        cy = sel["front_y"].to_numpy(float) - 0.5 * length * np.sin(psi)
+    else:
+        cx, cy = sel["x"].to_numpy(float), sel["y"].to_numpy(float)
+    ego = {
+        "length": length,
+        "width": width,
+        "present": [int(h) for h in have],
+        "cx": per_frame(_num(cx, 2)),
+        "cy": per_frame(_num(cy, 2)),
+        "psi": per_frame(_num(psi, 3)),
+        "x": per_frame(_num(sel["x"], 2)),  # [m] centre of gravity (the trail)
+        "y": per_frame(_num(sel["y"], 2)),
+    }
+    series = {c: per_frame(_num(sel[c], d)) for c, d in SERIES_DECIMALS.items() if c in sel}
+    if "gap_tta" in series:
+        tta = sel["gap_tta"].to_numpy(float)
+        series["gap_tta"] = per_frame(_num(np.where(tta > TTA_DISPLAY_CAP, np.nan, tta), 3))
+    flags = {c: per_frame(_flag(sel[c]), 0) for c in FLAG_COLUMNS if c in sel}
+    phases = [str(p) for p in sel["phase"]]
+    names = list(dict.fromkeys(p for p, h in zip(phases, have, strict=True) if h))
+    phase_index = [names.index(p) if h else -1 for p, h in zip(phases, have, strict=True)]
+
+    foe_list, ids = _foes_payload(foes, frames, geometry)
+    judged = sel["gap_foe"] if "gap_foe" in sel else [""] * len(sel)
+    gap = [ids.get(str(g), -1) if h else -1 for g, h in zip(judged, have, strict=True)]
+    for k in set(gap) - {-1}:
+        foe_list[k]["role"] = "conflicting"  # the driver judged its gap
+
     return {
-        "meta": meta,
+        "meta": _meta(summary, fps, dt_rec, list(raw.columns)),
         "t": [round(float(t), 4) for t in frames],
         "phase": {"names": names, "index": phase_index},
         "ego": ego,
