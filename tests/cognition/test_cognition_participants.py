@@ -67,6 +67,22 @@ def test_every_participant_is_fitted_written_and_read_back(tmp_path: Path) -> No
         )
 
 
+def test_each_participant_is_its_own_fit_from_its_own_seeded_starts() -> None:
+    """fit_participants fits participant i alone from Generator([seed, i]) (FitSettings):
+    the same as fit_phenotype on that participant's trials; a misspelt setting is refused."""
+    data = _three()
+    fits = fit_participants(data, free=("theta",), n_starts=1, seed=5, window=2.0)
+    part = subset(data, data.subject == "389")
+    alone = fit_phenotype(part, "neutral", ("theta",), 1, np.random.default_rng([5, 1]),
+                          window=2.0)  # fmt: skip
+    row = fits.parameters.set_index("subject").loc["389"]
+    assert row["theta"] == alone.parameters["theta"] and row["loss"] == alone.loss
+    with pytest.raises(TypeError, match="n_start"):
+        fit_participants(data, n_start=1)
+    with pytest.raises(TypeError, match="fre"):
+        cross_validate(data, fre=("theta",))
+
+
 def test_leave_one_out_predicts_from_the_others_only() -> None:
     data = _three()
     summary, cond = cross_validate(data, free=("theta",), n_starts=1, seed=0)

@@ -91,7 +91,8 @@ class FitSettings:
 
 
 def _rms(pred: pd.Series, obs: pd.Series) -> float:
-    """Root mean square of pred - obs over every row."""
+    """Root mean square of pred - obs (pandas' mean: rows where either is missing are skipped;
+    :func:`_rmse` says so explicitly and gives NaN where no row is left)."""
     return float(np.sqrt(np.mean((pred - obs) ** 2)))
 
 
@@ -106,11 +107,11 @@ def _quality(cond: pd.DataFrame) -> dict[str, float]:
 def fit_participants(data: TrialData, **settings: Any) -> ParticipantFits:
     """Fit every participant of ``data`` (``settings``: the fields of :class:`FitSettings`);
     participant i's starts draw from Generator([seed, i])."""
-    fit = FitSettings(**settings)
+    how = FitSettings(**settings)
     phenotypes, rows, conds = {}, [], []
     for i, subj in enumerate(sorted(set(data.subject))):
         part = subset(data, data.subject == subj)
-        res = fit.fit(part, i, i, name=f"participant_{subj}")
+        res = how.fit(part, i, i, name=f"participant_{subj}")
         phenotypes[subj] = res.phenotype
         cond = res.conditions[CONDITION_COLUMNS].assign(subject=subj)
         conds.append(cond)
@@ -147,7 +148,7 @@ def raw_proportions(data: TrialData) -> pd.DataFrame:
 def _rmse(pred: pd.Series, obs: pd.Series) -> float:
     """RMSE over the rows where both are observed (NaN: a condition without go responses)."""
     ok = pred.notna() & obs.notna()
-    return float(np.sqrt(np.mean((pred[ok] - obs[ok]) ** 2))) if ok.any() else np.nan
+    return _rms(pred[ok], obs[ok]) if ok.any() else np.nan
 
 
 def cv_summary(cv: pd.DataFrame) -> dict[str, float]:
@@ -198,13 +199,13 @@ def cross_validate(data: TrialData, **settings: Any) -> tuple[pd.DataFrame, pd.D
     the mean go RT [s] (``rt_rmse_model``, ``rt_rmse_raw``: the others' pooled mean go RT),
     over the conditions where the left-out participant went at least once.
     """
-    fit = FitSettings(**settings)
+    how = FitSettings(**settings)
     rows, conds = [], []
     for i, subj in enumerate(sorted(set(data.subject))):
         left_out = subset(data, data.subject == subj)
         others = subset(data, data.subject != subj)
-        res = fit.fit(others, i, 1000 + i, name=f"without_{subj}")
-        cond = condition_table(res.phenotype, left_out, fit.window)[CONDITION_COLUMNS]
+        res = how.fit(others, i, 1000 + i, name=f"without_{subj}")
+        cond = condition_table(res.phenotype, left_out, how.window)[CONDITION_COLUMNS]
         cond = cond.merge(raw_proportions(others), on=["tta", "distance"], how="left")
         cond = cond.assign(subject=subj)
         conds.append(cond)
