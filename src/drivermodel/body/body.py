@@ -29,7 +29,7 @@ from drivermodel.body.muscles import (
 from drivermodel.body.params import BodyParams
 from drivermodel.body.paths import MusclePaths
 from drivermodel.body.planar import N_CON, N_WORK, SOLVE_SCRATCH, arm_geometry
-from drivermodel.body.qp import ActivationQP
+from drivermodel.body.qp import QP_SOLVERS, ActivationQP
 from drivermodel.body.regrip import REGRIP_STRATEGIES, RegripParams, RegripPlanner
 from drivermodel.body.step import (
     FC_A_MIN,
@@ -75,6 +75,7 @@ def _validate(p: BodyParams) -> None:
         ("activation_model", p.activation_model in ACTIVATION_MODELS, one_of(ACTIVATION_MODELS)),
         ("control_law", p.control_law in CONTROL_LAWS, one_of(CONTROL_LAWS)),
         ("task_space", p.task_space in TASK_SPACES, one_of(TASK_SPACES)),
+        ("qp_solver", p.qp_solver in QP_SOLVERS, one_of(QP_SOLVERS)),
         ("control_period", p.control_period > 0.0, "a number > 0 [s]"),
         ("delay", p.delay >= 0.0, "a number >= 0 [s]"),
         ("strength_scale", p.strength_scale > 0.0, "a number > 0"),
@@ -131,7 +132,9 @@ class Body(Hands):
         self._con = np.zeros((self.n_arms, N_CON))  # planar: the grips, set by ``Hands``
         self._hand_xy = np.zeros((self.n_arms, 2))  # [m] scratch of ``hand_rim_angles``
         weights = arrays.f_max * arrays.l_opt if p.volume_weighted else None
-        self.qp = ActivationQP(len(self.muscle_names), 2 * self.n_arms, weights, p.min_activation)
+        self.qp = ActivationQP(
+            len(self.muscle_names), 2 * self.n_arms, weights, p.min_activation, p.qp_solver
+        )
         self.controller = TaskController(self.model, self.hand_frames, p)
         self.regrip = RegripPlanner(p, p.regrip, regrip or RegripParams())
         # every hand's grip as a Pinocchio constraint (the description; diagnostics, tests)
@@ -272,7 +275,8 @@ class Body(Hands):
         return self._ring_q[j], self._ring_v[j]
 
     def control(self, external_wheel_torque: float) -> None:
-        """One control step: task-space CMC -> QP (piqp) -> held activations a~ (eq 17-32)."""
+        """One control step: task-space CMC -> QP (``qp_solver``) -> held activations a~
+        (eq 17-32)."""
         q_s, v_s = self._sensed()
         theta_d, rate_d, accel_d = self._update_grips() if self.regrip.enabled else self._target
         self.controller.compute(

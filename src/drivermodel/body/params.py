@@ -86,5 +86,8 @@ class BodyParams:
     control_period: float = 0.01  # [s] QP period (the coupled driver's arm control period)
     delay: float = 0.0  # [s] sensorimotor delay of the fed-back state
     volume_weighted: bool = False  # weight a^2 by muscle volume (F_max l_opt)
+    # the QP's solver (body/qp.py): "dual_newton" (compiled, exact; hands piqp the steps it
+    # cannot certify) | "piqp" (the reference: piqp's interior point for every step)
+    qp_solver: str = "dual_newton"
     # --- regrip (issue 12; body/regrip.py)
     regrip: str = "none"  # "none" | "hand_over_hand" | "push_pull" (two hands only)
