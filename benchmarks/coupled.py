@@ -19,9 +19,11 @@ simulated time. Written: ``rtf`` (simulated s per wall s of the loop, the smalle
 ``ratio_vs_sumo`` (loop wall / SUMO-alone wall), ``rtf_cpu`` (by the process's CPU time, less
 sensitive to a shared machine's load), the loop's stage timers, and the stage table
 (``STAGES``) from a separately instrumented run: wall time of each stage's calls, per call and
-per simulated second: the body step (one compiled call: muscle kernel, constrained multibody,
-integration), the arm control with its task-space terms, QP (piqp) and regrip step, the
-vehicle step, the decision step, the steering law, the driver's trace, every Pinocchio call
+per simulated second: the body and vehicle steps between two control steps (the coupled
+driver's ``integrate``: one compiled call of muscle kernel, constrained multibody, integration
+and vehicle step per body step; in an older tree, the body step and the vehicle step nested
+in it), the arm control with its task-space terms, QP (the body's ``qp_solver``) and regrip
+step, the decision step, the steering law, the driver's trace, every Pinocchio call
 wherever it is made, traffic (SUMO step, perception, moving the ego: the loop's timers) and
 the rest (Python glue: the loop, the driver's own code, recording). The instrumented run pays
 ~0.3 us per wrapped call; its totals are not the rtf. ``DRIVERMODEL_BENCH_SRC=<other>/src``
@@ -91,13 +93,14 @@ def _run(overrides: dict, scenario: Path = SCENARIO) -> dict:
 #: the stage table: (stage, owner module, attribute) wrapped for one instrumented run; a stage
 #: nested in another is listed under it (``parent``); names that a source tree lacks are skipped
 STAGES = (
-    ("body step", "drivermodel.body.body", "Body.step", None),
+    ("body + vehicle steps", "drivermodel.drivers.coupled", "CoupledDriver.integrate", None),
+    ("body step", "drivermodel.body.body", "Body.step", "body + vehicle steps"),
+    ("vehicle step", "drivermodel.vehicle.vehicle", "Vehicle.step", "body + vehicle steps"),
     ("arm control", "drivermodel.body.body", "Body.control", None),
     ("task space", "drivermodel.body.control", "TaskController.compute", "arm control"),
-    ("QP (piqp)", "drivermodel.body.qp", "ActivationQP.solve", "arm control"),
+    ("QP", "drivermodel.body.qp", "ActivationQP.solve", "arm control"),
     ("regrip step", "drivermodel.body.hands", "Hands._update_grips", "arm control"),
     ("regrip step", "drivermodel.body.body", "Body._update_grips", "arm control"),
-    ("vehicle step", "drivermodel.vehicle.vehicle", "Vehicle.step", None),
     ("decision step", "drivermodel.cognition.process", "DecisionProcess.step", None),
     ("steering (pursuit)", "drivermodel.drivers.coupled", "pure_pursuit", None),
     (
@@ -266,10 +269,12 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     out["stages"] = rows = _instrumented(CASES["controlled"])
     _print_stages(rows)
-    body = rows.get("body step", {}).get("ms_per_sim_s", 0.0)
+    body = rows.get("body + vehicle steps", {}).get("ms_per_sim_s", 0.0)
     arm = rows.get("arm control", {}).get("ms_per_sim_s", 0.0)
     out["body_us_per_body_step"] = body + arm  # [us] per 1 ms body step = [ms] per sim s
-    print(f"body (step + its share of the arm control) per 1 ms body step: {body + arm:.1f} us")
+    print(
+        f"body + vehicle (steps + the arm control's share) per 1 ms body step: {body + arm:.1f} us"
+    )
     out["variants"] = {}
     for name, ov in {"default": {}, **VARIANTS}.items():
         best = min(

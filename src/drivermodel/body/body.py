@@ -49,6 +49,7 @@ from drivermodel.body.step import (
     IC_TENDON,
     N_FC,
     N_IC,
+    body_step_delayed,
     body_step_kernel,
 )
 from drivermodel.errors import InputError
@@ -157,7 +158,7 @@ class Body(Hands):
         self._delay_steps = 0
         self._ring_q = np.zeros((1, nq))
         self._ring_v = np.zeros((1, nq))
-        self._ring_i = 0
+        self._ring_i = np.zeros(2, np.int64)  # the delay ring's slot, the delay in steps
         self._dt_ring: float | None = None
         self._target = (0.0, 0.0, 0.0)
         # the step kernel's arguments, bound once (all of them are updated in place)
@@ -166,6 +167,7 @@ class Body(Hands):
             *self.paths.kernel_blocks(), self.bank.params, self._geo, self._con,
             np.zeros((self.n_arms, N_WORK)), np.zeros(SOLVE_SCRATCH), self.acc,
         )  # fmt: skip
+        self._kernel_args = (self._ring_q, self._ring_v, self._ring_i, *self._step_args)
         self.reset(0.0)
 
     # ------------------------------------------------------------------ state and targets
@@ -225,7 +227,7 @@ class Body(Hands):
         self.bank.reset(
             np.full(len(self.muscle_names), self.params.min_activation), self.paths.length
         )
-        self._ring_i = 0
+        self._ring_i[0] = 0
         self._dt_ring = None
         self.control(0.0)
         for _ in range(3):  # start from the activations that hold the posture
@@ -271,7 +273,7 @@ class Body(Hands):
     def _sensed(self) -> tuple[np.ndarray, np.ndarray]:
         if self._delay_steps == 0 or self._dt_ring is None:
             return self.q, self.v
-        j = (self._ring_i - self._delay_steps) % self._ring_q.shape[0]
+        j = (int(self._ring_i[0]) - self._delay_steps) % self._ring_q.shape[0]
         return self._ring_q[j], self._ring_v[j]
 
     def control(self, external_wheel_torque: float) -> None:
@@ -304,13 +306,24 @@ class Body(Hands):
         """
         if self._dt_ring is None:
             self._init_delay(dt)
-        wheel = body_step_kernel(dt, external_wheel_torque, *self._step_args)
+        wheel = body_step_delayed(dt, external_wheel_torque, *self._kernel_args)
         self.time += dt
-        if self._delay_steps:
-            i = self._ring_i = (self._ring_i + 1) % self._ring_q.shape[0]
-            self._ring_q[i] = self.q
-            self._ring_v[i] = self.v
         return wheel
+
+    def step_kernel_args(self, dt: float) -> tuple:
+        """The arguments of ``step.body_step_delayed`` after (dt, tau_ext), for a caller that
+        runs body steps of dt [s] inside its own compiled loop (the coupled driver fuses them
+        with the vehicle's, ``drivers/coupled.py``); every array is the body's own, advanced
+        in place. After n such steps the caller calls ``advance_time(dt, n)``."""
+        if self._dt_ring is None:
+            self._init_delay(dt)
+        return self._kernel_args
+
+    def advance_time(self, dt: float, n: int) -> None:
+        """The body's clock after n steps of dt [s] run through ``step_kernel_args`` (added
+        step by step, as ``step`` adds it)."""
+        for _ in range(n):
+            self.time += dt
 
     def _init_delay(self, dt: float) -> None:
         self._dt_ring = dt
@@ -318,4 +331,5 @@ class Body(Hands):
         size = self._delay_steps + 1
         self._ring_q = np.tile(self.q, (size, 1))
         self._ring_v = np.tile(self.v, (size, 1))
-        self._ring_i = 0
+        self._ring_i[:] = (0, self._delay_steps)
+        self._kernel_args = (self._ring_q, self._ring_v, self._ring_i, *self._step_args)

@@ -161,3 +161,24 @@ def body_step_kernel(
         v[i] += acc[i] * dt
         q[i] += v[i] * dt
     return q[0]
+
+
+@jit
+def body_step_delayed(
+    dt, tau_ext, ring_q, ring_v, ring_i, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp,
+    geo, con, work, sol, acc,
+):  # fmt: skip
+    """``body_step_kernel``, then, with a sensorimotor delay (ring_i = (index, delay steps),
+    delay steps > 0), the new (q, v) into the next slot of the delay ring (ring_q, ring_v)
+    that the controller senses from. Returns the wheel angle [rad]. ``Body.step`` is this
+    call; a caller that fuses body steps with its own in one compiled loop calls it too."""
+    wheel = body_step_kernel(
+        dt, tau_ext, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, geo, con, work, sol, acc
+    )
+    if ring_i[1] > 0:
+        i = (ring_i[0] + 1) % ring_q.shape[0]
+        ring_i[0] = i
+        for j in range(q.shape[0]):
+            ring_q[i, j] = q[j]
+            ring_v[i, j] = v[j]
+    return wheel

@@ -75,7 +75,9 @@ from typing import Any
 
 import numpy as np
 
+from drivermodel._jit import jit
 from drivermodel.body.body import ELBOW, RIGHT, SHOULDER, Body
+from drivermodel.body.step import body_step_delayed
 from drivermodel.cognition import DecisionProcess, GapEvidence, get_phenotype
 from drivermodel.drivers.approach import Approach, judge_gap
 from drivermodel.drivers.base import DriverContext
@@ -85,7 +87,7 @@ from drivermodel.errors import InputError
 from drivermodel.polyline import Polyline
 from drivermodel.traffic import ConflictObservation, PerceptionSnapshot
 from drivermodel.vehicle.control import SpeedController, pedal_for_acceleration, pure_pursuit
-from drivermodel.vehicle.vehicle import Vehicle
+from drivermodel.vehicle.vehicle import Vehicle, check_inputs, run_kernel
 
 GOAL_LAG = 0.3  # [rad] a wheel lagging its target more than this plans the regrips for it
 V_CAP_MIN = 0.5  # [m/s] the speed cap never goes below a crawl
@@ -338,11 +340,18 @@ class CoupledDriver:
 
     def integrate(self, vehicle: Vehicle, dt: float, n: int) -> None:
         """The body and the vehicle together at every body step: the wheel the arms turn
-        steers the car, whose self-aligning torque loads the wheel."""
-        body_step, vehicle_step = self.body_step, vehicle.step
-        sat, pedal = vehicle.self_aligning_torque, self.pedal
-        for _ in range(n):
-            sat = vehicle_step(body_step(dt, sat), pedal, dt)
+        steers the car, whose self-aligning torque loads the wheel. The n steps run in one
+        compiled call (``_body_vehicle_steps``), the same steps as n of ``body_step`` then
+        ``vehicle.step``."""
+        args = self.body.step_kernel_args(dt)
+        k, s, o = vehicle.kernel_arrays(dt)
+        pedal = float(self.pedal)
+        done, fed, wheel = _body_vehicle_steps(n, dt, float(o[5]), pedal, k, s, o, *args)
+        self.body.advance_time(dt, min(done + 1, n))
+        if n > 0:
+            self._sat = fed
+        if done < n:  # the body's wheel angle (or the pedal) is not a number
+            check_inputs(wheel, pedal)
 
     def trace(self) -> dict[str, Any]:
         b = self.body
@@ -390,3 +399,21 @@ class CoupledDriver:
                 n for n, m in zip(self.body.muscle_names, self.left, strict=True) if m
             ],
         }
+
+
+@jit
+def _body_vehicle_steps(n, dt, sat, pedal, k, s, o, *body):
+    """n body steps (``step.body_step_delayed``; ``body`` = ``Body.step_kernel_args``), each
+    followed by a vehicle step (``vehicle.run_kernel``) with the wheel angle it produced,
+    whose self-aligning torque [N m] loads the next body step. Returns (vehicle steps done:
+    n, or fewer if a wheel angle or the pedal was NaN (the body has then made one more), the
+    torque fed to the last body step, the last wheel angle [rad])."""
+    wheel = 0.0
+    fed = sat
+    for j in range(n):
+        fed = sat
+        wheel = body_step_delayed(dt, sat, *body)
+        if wheel != wheel or pedal != pedal:
+            return j, fed, wheel
+        sat = run_kernel(k, s, o, wheel, pedal, dt, 1)
+    return n, fed, wheel

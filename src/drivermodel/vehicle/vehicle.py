@@ -215,22 +215,35 @@ class Vehicle:
         if n > 0:
             self._run(steering_wheel_angle, pedal, dt, n)
 
-    def _run(self, sw: float, pedal: float, dt: float, n: int) -> float:
-        if sw != sw or pedal != pedal:
-            raise ValueError(f"Vehicle step: steering {sw!r}, pedal {pedal!r}: expected numbers")
+    def kernel_arrays(self, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(constants, state, outputs): the arrays ``run_kernel`` advances in place, for a
+        caller that runs the vehicle's steps of ``dt`` [s] inside its own compiled loop (the
+        coupled driver fuses them with the body's). Checks dt and drops the cached state, as
+        every :meth:`step` does; the caller checks the inputs (``check_inputs``)."""
         if dt != self._dt:
             if not (dt > 0.0 and math.isfinite(dt)):
                 raise ValueError(f"Vehicle step: dt = {dt!r}: expected a finite number > 0")
             self._dt = dt
         self._state = None
-        return _run_kernel(self._k, self._s, self._o, float(sw), float(pedal), float(dt), int(n))
+        return self._k, self._s, self._o
+
+    def _run(self, sw: float, pedal: float, dt: float, n: int) -> float:
+        check_inputs(sw, pedal)
+        k, s, o = self.kernel_arrays(dt)
+        return run_kernel(k, s, o, float(sw), float(pedal), float(dt), int(n))
+
+
+def check_inputs(sw: float, pedal: float) -> None:
+    """Raise ValueError unless the steering-wheel angle and the pedal are numbers (not NaN)."""
+    if sw != sw or pedal != pedal:
+        raise ValueError(f"Vehicle step: steering {sw!r}, pedal {pedal!r}: expected numbers")
 
 
 _N_OUT = 6  # road-wheel angle, steering-wheel angle, a_x, a_y, F_yf, aligning torque
 
 
 @jit
-def _run_kernel(k, s, o, sw, pedal, dt, n):
+def run_kernel(k, s, o, sw, pedal, dt, n):
     """n steps of dt [s] with the inputs held; state s and outputs o (Vehicle._s, _o) in place.
 
     Returns the self-aligning torque [N m] (o[5]).
