@@ -2,8 +2,9 @@
 
 Contract: ``rate(t, ev) -> float`` for one step, and ``rate_array(t, tta, distance,
 right_of_way=False) -> ndarray`` for the grid solver and batched simulator (arrays broadcast;
-conditions x time). Both evaluate one formula (``rate`` is ``rate_array`` at one point), so the
-stepper, the grid solver and the fits see the same drift. Attention gating is a two-state
+conditions x time). Both evaluate one formula (``rate`` is ``rate_array`` at one point, or the
+same operations on floats, held equal by the tests), so the stepper, the grid solver and the
+fits see the same drift. Attention gating is a two-state
 Markov chain (attending <-> lapsed) whose switching rates a component exposes through
 ``lapse_rates()``, and the factor on the noise during a lapse through ``lapse_noise_factor()``;
 the stepper and the solvers apply them, so the rate methods return the attending value.
@@ -81,7 +82,10 @@ class DriftGap(_AlwaysAttending, Component, slot="drift", kind="gap"):
         check(self, "row_gap", math.isfinite(self.row_gap), "expected a finite number [s]")
 
     def rate(self, t: float, ev: GapEvidence) -> float:
-        return float(self.rate_array(t, ev.tta, ev.distance, ev.right_of_way))
+        # rate_array's formula and float64 operations on one point, without numpy's per-call
+        # cost (~15 us, half the coupled driver's decision step); the tests hold them equal
+        g = min(ev.tta + self.beta * ev.distance, self.gap_cap)
+        return self.alpha * (g + self.row_gap * float(ev.right_of_way) - self.theta)
 
     def rate_array(
         self, t: ArrayLike, tta: ArrayLike, distance: ArrayLike, right_of_way: ArrayLike = False
