@@ -209,8 +209,8 @@ def path_kernel(
                 ln2 = dx * dx + dy * dy
                 ln = math.sqrt(ln2)
                 dist = (dx * (cy - ay) - dy * (cx - ax)) / ln  # > 0: centre left of A->B
-                da = math.hypot(ax - cx, ay - cy)
-                db = math.hypot(bx - cx, by - cy)
+                da = math.sqrt((ax - cx) * (ax - cx) + (ay - cy) * (ay - cy))  # |A - C|
+                db = math.sqrt((bx - cx) * (bx - cx) + (by - cy) * (by - cy))
                 if da > rho and db > rho:
                     if w_side[w] == 0:
                         t = ((cx - ax) * dx + (cy - ay) * dy) / ln2
@@ -225,15 +225,23 @@ def path_kernel(
             if not wrapped:
                 out_l[row] += _seg_derivative(ax, ay, ab, bx, by, bb, ex, ey, out_L, row)
                 continue
-            # tangent points: the path runs A -> T1, around the circle (CCW if sigma=+1), T2 -> B
-            th1 = math.atan2(ay - cy, ax - cx) + sigma * math.acos(rho / da)
-            th2 = math.atan2(by - cy, bx - cx) - sigma * math.acos(rho / db)
-            arc = sigma * (th2 - th1)
-            arc -= two_pi * math.floor(arc / two_pi)  # into [0, 2 pi)
-            t1x = cx + rho * math.cos(th1)
-            t1y = cy + rho * math.sin(th1)
-            t2x = cx + rho * math.cos(th2)
-            t2y = cy + rho * math.sin(th2)
+            # tangent points: the path runs A -> T1, around the circle (CCW if sigma=+1), T2 -> B.
+            # T1 = C + rho R(sigma beta_A) (A - C) / |A - C|, cos beta_A = rho / |A - C| (the
+            # tangent's right angle at T1); T2 likewise from B with R(-sigma beta_B); the arc is
+            # the angle from T1 to T2 about C, counted in the sense sigma, in [0, 2 pi)
+            ca, cb = rho / da, rho / db
+            sa, sb = sigma * math.sqrt(1.0 - ca * ca), sigma * math.sqrt(1.0 - cb * cb)
+            uax, uay = (ax - cx) / da, (ay - cy) / da
+            ubx, uby = (bx - cx) / db, (by - cy) / db
+            e1x, e1y = uax * ca - uay * sa, uay * ca + uax * sa
+            e2x, e2y = ubx * cb + uby * sb, uby * cb - ubx * sb
+            arc = sigma * math.atan2(e1x * e2y - e1y * e2x, e1x * e2x + e1y * e2y)
+            if arc < 0.0:
+                arc += two_pi
+            t1x = cx + rho * e1x
+            t1y = cy + rho * e1y
+            t2x = cx + rho * e2x
+            t2y = cy + rho * e2y
             wb = w_body[w]
             out_l[row] += _seg_derivative(ax, ay, ab, t1x, t1y, wb, ex, ey, out_L, row)
             out_l[row] += rho * arc
