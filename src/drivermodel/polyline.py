@@ -64,6 +64,11 @@ class Polyline:
         self._tx = (d[:, 0] / seg).tolist()  # unit tangent of each segment
         self._ty = (d[:, 1] / seg).tolist()
         self._n = len(self._px) - 1  # number of segments
+        # rows x, y, arclength of each vertex and the unit tangent of the segment it starts
+        # (0 at the last vertex): the compiled look-ahead's (``_goal_point``) copy
+        self._vertices = np.zeros((5, self._n + 1))
+        for row, values in enumerate((self._px, self._py, self._sl, self._tx, self._ty)):
+            self._vertices[row, : len(values)] = values
         # per segment: start x, y, direction dx, dy, squared length, length, start arclength
         self._segs = np.ascontiguousarray(
             np.column_stack(
@@ -135,32 +140,9 @@ class Polyline:
         """The first point on the path beyond arclength ``s0`` whose Euclidean distance from
         (x, y) is ``distance`` [m] (the pure-pursuit goal point, Coulter 1992), on the path
         extended beyond its end. If (x, y) is already farther than ``distance`` from the path,
-        the point at s0 + distance."""
-        px, py = self.point_at(s0)
-        r2 = distance * distance
-        e = math.sqrt((px - x) ** 2 + (py - y) ** 2)
-        if e >= distance:
-            return self.point_at(s0 + distance)
-        # every path point within arclength distance - e of s0 is inside the circle: skip them
-        s0 += distance - e
-        px, py = self.point_at(s0)
-        j = self._segment(s0)
-        while True:
-            # segment j from (px, py) (inside the circle) forward; the last one is a ray
-            end_inside = False
-            if j < self._n - 1:
-                ex, ey = self._px[j + 1], self._py[j + 1]
-                end_inside = (ex - x) ** 2 + (ey - y) ** 2 < r2
-            if not end_inside:
-                # |p + u t - c| = distance, take the positive root (p is inside)
-                tx, ty = self._tx[j], self._ty[j]
-                qx, qy = px - x, py - y
-                b = qx * tx + qy * ty
-                c = qx * qx + qy * qy - r2
-                u = -b + math.sqrt(b * b - c)
-                return px + u * tx, py + u * ty
-            j += 1
-            px, py = self._px[j], self._py[j]
+        the point at s0 + distance. Compiled (``_goal_point``, the arithmetic of ``point_at``):
+        the controllers call it every control step."""
+        return _goal_point(self._vertices, float(x), float(y), float(s0), float(distance))
 
     def curvature(self) -> np.ndarray:
         """[1/m] Signed curvature at each vertex (Menger: 4 area / product of the sides of
@@ -202,6 +184,47 @@ def _project(segs: np.ndarray, x: float, y: float, extend: bool) -> tuple[float,
             best, best_s, best_cross = d2, s0 + t * length, dx * py - dy * px
     lateral = math.copysign(math.sqrt(best), best_cross) if best > 0 else 0.0
     return best_s, lateral
+
+
+@jit
+def _point_at(v: np.ndarray, s: float) -> tuple[float, float, int]:
+    """``Polyline.point_at`` (ends "extend") on ``Polyline._vertices``, and its segment."""
+    n = v.shape[1] - 1
+    j = min(max(np.searchsorted(v[2], s, side="right") - 1, 0), n - 1)  # ``_segment``
+    ax, ay, s0 = v[0, j], v[1, j], v[2, j]
+    f = (s - s0) / (v[2, j + 1] - s0)  # < 0 or > 1 on the extensions
+    return ax + f * (v[0, j + 1] - ax), ay + f * (v[1, j + 1] - ay), j
+
+
+@jit
+def _goal_point(v: np.ndarray, x: float, y: float, s0: float, distance: float):
+    """``Polyline.goal_point`` on ``Polyline._vertices``."""
+    n = v.shape[1] - 1
+    px, py, _ = _point_at(v, s0)
+    r2 = distance * distance
+    e = math.sqrt((px - x) ** 2 + (py - y) ** 2)
+    if e >= distance:
+        gx, gy, _ = _point_at(v, s0 + distance)
+        return gx, gy
+    # every path point within arclength distance - e of s0 is inside the circle: skip them
+    s0 += distance - e
+    px, py, j = _point_at(v, s0)
+    while True:
+        # segment j from (px, py) (inside the circle) forward; the last one is a ray
+        end_inside = False
+        if j < n - 1:
+            ex, ey = v[0, j + 1], v[1, j + 1]
+            end_inside = (ex - x) ** 2 + (ey - y) ** 2 < r2
+        if not end_inside:
+            # |p + u t - c| = distance, take the positive root (p is inside)
+            tx, ty = v[3, j], v[4, j]
+            qx, qy = px - x, py - y
+            b = qx * tx + qy * ty
+            c = qx * qx + qy * qy - r2
+            u = -b + math.sqrt(b * b - c)
+            return px + u * tx, py + u * ty
+        j += 1
+        px, py = v[0, j], v[1, j]
 
 
 def as_polyline(path: Polyline | np.ndarray) -> Polyline:
