@@ -7,6 +7,7 @@ import pytest
 
 from drivermodel.body.muscles import (
     ACTIVATION_MODELS,
+    MuscleArrays,
     activation_kernel,
     activation_step_analytic,
     contraction_kernel,
@@ -14,6 +15,7 @@ from drivermodel.body.muscles import (
     f_passive,
     f_tendon,
     f_velocity,
+    param_block,
     thelen_step_time,
 )
 
@@ -126,13 +128,17 @@ def _one_muscle():
     return arr
 
 
+def _block(p: dict) -> np.ndarray:
+    return param_block(MuscleArrays(**p))
+
+
 def test_elastic_tendon_reaches_force_equilibrium() -> None:
     p = _one_muscle()
     out = [np.zeros(1) for _ in range(4)]
     l_m = np.array([0.11])
     a = np.array([0.5])
     for _ in range(500):  # hold the musculotendon length: the fibre settles
-        contraction_kernel(1, 1e-3, a, np.array([0.215]), np.zeros(1), l_m, *p.values(), *out)
+        contraction_kernel(1, 1e-3, a, np.array([0.215]), np.zeros(1), l_m, _block(p), *out)
     force = out[0][0]
     ca = math.sqrt(1 - (p["height"][0] / l_m[0]) ** 2)
     fibre = (
@@ -148,6 +154,6 @@ def test_rigid_tendon_force_is_kf_a_plus_passive() -> None:
     p = _one_muscle()
     out = [np.zeros(1) for _ in range(4)]
     a = np.array([0.7])
-    contraction_kernel(0, 1e-3, a, np.array([0.23]), np.zeros(1), np.zeros(1), *p.values(), *out)
+    contraction_kernel(0, 1e-3, a, np.array([0.23]), np.zeros(1), np.zeros(1), _block(p), *out)
     force, k_f, f_p, _ = (o[0] for o in out)
     assert force == pytest.approx(k_f * 0.7 + f_p, rel=1e-12)  # eq 30 at zero velocity

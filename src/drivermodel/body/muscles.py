@@ -11,6 +11,7 @@ step, unlike the explicit integration of Thelen's inverted force-velocity relati
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -38,7 +39,7 @@ from drivermodel.body.paths import MusclePaths
 __all__ = [
     "ACTIVATION_MODELS", "TENDON_MODELS", "MuscleArrays", "MuscleBank", "activation_kernel",
     "activation_step_analytic", "contraction_kernel", "equilibrium_fibre_length",
-    "f_active_length", "f_passive", "f_tendon", "f_velocity", "muscle_arrays",
+    "f_active_length", "f_passive", "f_tendon", "f_velocity", "muscle_arrays", "param_block",
     "thelen_step_time",
 ]  # fmt: skip
 
@@ -71,32 +72,14 @@ class MuscleArrays:
 
 
 @jit
-def _residual(
-    x,
-    l_m0,
-    dt,
-    a,
-    l_mt,
-    i,
-    f_max,
-    l_opt,
-    l_slack,
-    height,
-    v_max,
-    a_f,
-    f_len,
-    gamma,
-    k_pe,
-    eps0_m,
-    eps0_t,
-):
+def _residual(x, l_m0, dt, a, l_mt, i, mp):
     """Tendon minus fibre force [N] at a candidate new fibre length x (backward Euler), and
     its derivative d/dx [N/m] (analytic, for Newton's method); then f_L, f_PE, f_T and
     cos(alpha) at x, computed as ``contraction_kernel`` computes them at the solution (so the
-    solution's are reused, not recomputed)."""
-    h = height[i]
-    lo = l_opt[i]
-    ls = l_slack[i]
+    solution's are reused, not recomputed). mp: the parameter block (rows ``P_*``)."""
+    h = mp[P_HEIGHT, i]
+    lo = mp[P_L_OPT, i]
+    ls = mp[P_L_SLACK, i]
     s = h / x
     c2 = 1.0 - s * s
     if c2 < MIN_COS_ALPHA * MIN_COS_ALPHA:
@@ -108,7 +91,7 @@ def _residual(
     strain = (l_mt - x * ca - ls) / ls
     dstrain = -(ca + x * dca) / ls
     # tendon (Thelen eq 5) and its slope
-    e0 = eps0_t[i]
+    e0 = mp[P_EPS0_T, i]
     eps_toe = 0.609 * e0
     if strain <= 0.0:
         ft = 0.0
@@ -122,19 +105,21 @@ def _residual(
         ft = 1.712 / e0 * (strain - eps_toe) + F_TOE
         dft = 1.712 / e0
     ln = x / lo
-    fl = f_active_length(ln, gamma[i])
-    dfl = -2.0 * (ln - 1.0) / gamma[i] * fl / lo
+    gamma = mp[P_GAMMA, i]
+    fl = f_active_length(ln, gamma)
+    dfl = -2.0 * (ln - 1.0) / gamma * fl / lo
+    k_pe, eps0_m = mp[P_K_PE, i], mp[P_EPS0_M, i]
     if ln > 1.0:
-        exq = math.exp(k_pe[i] * (ln - 1.0) / eps0_m[i])
-        fpe = (exq - 1.0) / (math.exp(k_pe[i]) - 1.0)
-        dfpe = k_pe[i] / eps0_m[i] * exq / (math.exp(k_pe[i]) - 1.0) / lo
+        exq = math.exp(k_pe * (ln - 1.0) / eps0_m)
+        fpe = (exq - 1.0) / (math.exp(k_pe) - 1.0)
+        dfpe = k_pe / eps0_m * exq / (math.exp(k_pe) - 1.0) / lo
     else:
         fpe = 0.0
         dfpe = 0.0
     v = (x - l_m0) / dt
-    k = (0.25 + 0.75 * a) * v_max[i] * lo
-    af = a_f[i]
-    fln = f_len[i]
+    k = (0.25 + 0.75 * a) * mp[P_V_MAX, i] * lo
+    af = mp[P_A_F, i]
+    fln = mp[P_F_LEN, i]
     if v <= -k:
         fv = 0.0
         dfv = 0.0
@@ -149,122 +134,88 @@ def _residual(
         dfv = c * k * (fln - 1.0) * (fln - 1.0) / (den * den)
     fm = a * fl * fv + fpe
     dfm = a * (dfl * fv + fl * dfv / dt) + dfpe
-    r = f_max[i] * (ft - fm * ca)
-    dr = f_max[i] * (dft * dstrain - dfm * ca - fm * dca)
+    f_max = mp[P_F_MAX, i]
+    r = f_max * (ft - fm * ca)
+    dr = f_max * (dft * dstrain - dfm * ca - fm * dca)
     return r, dr, fl, fpe, ft, ca
 
 
 @jit
-def contraction_kernel(
-    tendon,
-    dt,
-    a,
-    l_mt,
-    v_mt,
-    l_m,
-    f_max,
-    l_opt,
-    l_slack,
-    height,
-    v_max,
-    a_f,
-    f_len,
-    gamma,
-    k_pe,
-    eps0_m,
-    eps0_t,
-    out_force,
-    out_kf,
-    out_fp,
-    out_vm,
-):
+def _elastic_fibre(dt, a, l_mt, x0, vm0, i, mp):
+    """Elastic tendon (eq 10-14): the new fibre length by backward Euler (safeguarded Newton,
+    bisection when a step leaves the bracket) from x0 [m], the last fibre velocity vm0 [m/s]
+    the first guess. Returns (x, solved, f_L, f_PE, f_T, cos(alpha)): with ``solved`` the
+    curves are those at x (from its residual), else the caller computes them."""
+    l_opt, v_max, h = mp[P_L_OPT, i], mp[P_V_MAX, i], mp[P_HEIGHT, i]
+    # bracket: faster shortening than v_max l_opt gives no active force (r > 0); a fibre long
+    # enough to slacken the tendon gives no tendon force (r <= 0)
+    lo = max(0.05 * l_opt, x0 - v_max * l_opt * dt)
+    w = l_mt - mp[P_L_SLACK, i]
+    hi = min(3.0 * l_opt, math.sqrt(w * w + h * h) if w > 0.0 else 3.0 * l_opt)
+    if hi <= lo:
+        lo = 0.05 * l_opt
+        hi = 3.0 * l_opt
+    x = x0 + vm0 * dt  # first guess: the last fibre velocity held
+    if x <= lo or x >= hi:
+        x = min(max(x0, lo + 1e-3 * (hi - lo)), hi - 1e-3 * (hi - lo))
+    if w <= 0.0:  # the musculotendon is shorter than the tendon: slack, no force
+        x = x0
+    fl = fpe = ft = ca = 0.0
+    for _ in range(40 if w > 0.0 else 0):
+        r, slope, fl, fpe, ft, ca = _residual(x, x0, dt, a, l_mt, i, mp)
+        if abs(r) < 1e-6 * mp[P_F_MAX, i] or hi - lo < 1e-12:  # [N] 1e-6 F_max (< 1 mN)
+            return x, True, fl, fpe, ft, ca
+        if r > 0.0:  # tendon pulls harder than the fibre resists: fibre lengthens
+            lo = x
+        else:
+            hi = x
+        xn = x - r / slope if slope < 0.0 else 0.5 * (lo + hi)
+        if xn <= lo or xn >= hi:
+            xn = 0.5 * (lo + hi)
+        x = xn
+    return x, False, fl, fpe, ft, ca
+
+
+@jit
+def contraction_kernel(tendon, dt, a, l_mt, v_mt, l_m, mp, out_force, out_kf, out_fp, out_vm):
     """Advance fibre states over dt [s] and write tendon forces [N] and the QP's K_f, f_p [N].
 
-    K_f = F_max f_L f_V cos(alpha) (f_V at a = 1) and f_p = F_max f_PE cos(alpha) at the new
-    fibre state, so that f_T ~ K_f a + f_p (eq 30-31).
+    mp: the parameter block (``MuscleBank.params``, rows ``P_*``). K_f = F_max f_L f_V
+    cos(alpha) (f_V at a = 1) and f_p = F_max f_PE cos(alpha) at the new fibre state, so that
+    f_T ~ K_f a + f_p (eq 30-31). The two tendon models differ in the fibre length and the
+    force; the outputs from them are one code.
     """
     for i in range(a.shape[0]):
-        h = height[i]
+        f_max, l_opt, h = mp[P_F_MAX, i], mp[P_L_OPT, i], mp[P_HEIGHT, i]
+        vs = mp[P_V_MAX, i] * l_opt
         if tendon == 0:  # rigid tendon (eq 30): l_M cos(alpha) = l_MT - l_slack
-            w = l_mt[i] - l_slack[i]
-            if w < 1e-4 * l_opt[i]:
-                w = 1e-4 * l_opt[i]
+            w = l_mt[i] - mp[P_L_SLACK, i]
+            if w < 1e-4 * l_opt:
+                w = 1e-4 * l_opt
             x = math.sqrt(w * w + h * h)
             ca = w / x
             vm = v_mt[i] * ca
+            ln = x / l_opt
+            fl = f_active_length(ln, mp[P_GAMMA, i])
+            fpe = f_passive(ln, mp[P_K_PE, i], mp[P_EPS0_M, i])
+            fv = f_velocity(vm, a[i], vs, mp[P_A_F, i], mp[P_F_LEN, i])
+            force = f_max * (a[i] * fl * fv + fpe) * ca
         else:  # elastic tendon (eq 10-14): backward Euler on the fibre length
             x0 = l_m[i]
-            # bracket: faster shortening than v_max l_opt gives no active force (r > 0); a fibre
-            # long enough to slacken the tendon gives no tendon force (r <= 0)
-            lo = max(0.05 * l_opt[i], x0 - v_max[i] * l_opt[i] * dt)
-            w = l_mt[i] - l_slack[i]
-            hi = min(3.0 * l_opt[i], math.sqrt(w * w + h * h) if w > 0.0 else 3.0 * l_opt[i])
-            if hi <= lo:
-                lo = 0.05 * l_opt[i]
-                hi = 3.0 * l_opt[i]
-            x = x0 + out_vm[i] * dt  # first guess: the last fibre velocity held
-            if x <= lo or x >= hi:
-                x = min(max(x0, lo + 1e-3 * (hi - lo)), hi - 1e-3 * (hi - lo))
-            if w <= 0.0:  # the musculotendon is shorter than the tendon: slack, no force
-                x = x0
-            solved = False  # the loop stopped at x: its curves at x are the solution's
-            fl = fpe = ft = ca = 0.0
-            for _ in range(
-                40 if w > 0.0 else 0
-            ):  # safeguarded Newton (bisection when a step leaves the bracket)
-                r, slope, fl, fpe, ft, ca = _residual(
-                    x,
-                    x0,
-                    dt,
-                    a[i],
-                    l_mt[i],
-                    i,
-                    f_max,
-                    l_opt,
-                    l_slack,
-                    height,
-                    v_max,
-                    a_f,
-                    f_len,
-                    gamma,
-                    k_pe,
-                    eps0_m,
-                    eps0_t,
-                )
-                if abs(r) < 1e-6 * f_max[i] or hi - lo < 1e-12:  # [N] 1e-6 F_max (< 1 mN)
-                    solved = True
-                    break
-                if r > 0.0:  # tendon pulls harder than the fibre resists: fibre lengthens
-                    lo = x
-                else:
-                    hi = x
-                xn = x - r / slope if slope < 0.0 else 0.5 * (lo + hi)
-                if xn <= lo or xn >= hi:
-                    xn = 0.5 * (lo + hi)
-                x = xn
+            x, solved, fl, fpe, ft, ca = _elastic_fibre(dt, a[i], l_mt[i], x0, out_vm[i], i, mp)
             vm = (x - x0) / dt
-            if solved:  # the curves at x from the last residual: the same numbers
-                l_m[i] = x
-                out_force[i] = f_max[i] * ft
-                vs = v_max[i] * l_opt[i]
-                out_kf[i] = f_max[i] * fl * f_velocity(vm, 1.0, vs, a_f[i], f_len[i]) * ca
-                out_fp[i] = f_max[i] * fpe * ca
-                out_vm[i] = vm
-                continue
-            ca = _cos_alpha(x, h)
+            if not solved:  # the curves at x
+                ca = _cos_alpha(x, h)
+                ln = x / l_opt
+                fl = f_active_length(ln, mp[P_GAMMA, i])
+                fpe = f_passive(ln, mp[P_K_PE, i], mp[P_EPS0_M, i])
+                strain = (l_mt[i] - x * ca - mp[P_L_SLACK, i]) / mp[P_L_SLACK, i]
+                ft = f_tendon(strain, mp[P_EPS0_T, i])
+            force = f_max * ft
         l_m[i] = x
-        ln = x / l_opt[i]
-        fl = f_active_length(ln, gamma[i])
-        fpe = f_passive(ln, k_pe[i], eps0_m[i])
-        vs = v_max[i] * l_opt[i]
-        if tendon == 0:
-            fv = f_velocity(vm, a[i], vs, a_f[i], f_len[i])
-            out_force[i] = f_max[i] * (a[i] * fl * fv + fpe) * ca
-        else:
-            strain = (l_mt[i] - x * ca - l_slack[i]) / l_slack[i]
-            out_force[i] = f_max[i] * f_tendon(strain, eps0_t[i])
-        out_kf[i] = f_max[i] * fl * f_velocity(vm, 1.0, vs, a_f[i], f_len[i]) * ca
-        out_fp[i] = f_max[i] * fpe * ca
+        out_force[i] = force
+        out_kf[i] = f_max * fl * f_velocity(vm, 1.0, vs, mp[P_A_F, i], mp[P_F_LEN, i]) * ca
+        out_fp[i] = f_max * fpe * ca
         out_vm[i] = vm
 
 
@@ -274,24 +225,16 @@ def equilibrium_fibre_length(arrays: MuscleArrays, a: np.ndarray, l_mt: np.ndarr
     l_m = np.sqrt(np.maximum(l_mt - arrays.l_slack, 1e-4 * arrays.l_opt) ** 2 + arrays.height**2)
     out = np.zeros(n)
     scratch = (np.zeros(n), np.zeros(n), np.zeros(n))
+    mp = param_block(arrays)
     for _ in range(3):  # with dt huge the f-v term vanishes: the solve is the static equilibrium
-        contraction_kernel(1, 1e6, a, l_mt, np.zeros(n), l_m, *_fields(arrays), out, *scratch)
+        contraction_kernel(1, 1e6, a, l_mt, np.zeros(n), l_m, mp, out, *scratch)
     return l_m
 
 
-def _fields(arrays: MuscleArrays) -> tuple[np.ndarray, ...]:
-    return (
-        arrays.f_max,
-        arrays.l_opt,
-        arrays.l_slack,
-        arrays.height,
-        arrays.v_max,
-        arrays.a_f,
-        arrays.f_len,
-        arrays.gamma,
-        arrays.k_pe,
-        arrays.eps0_m,
-        arrays.eps0_t,
+def param_block(arrays: MuscleArrays) -> np.ndarray:
+    """(N_PARAMS, n) the per-muscle parameters as one block, rows ``P_*`` (the kernels')."""
+    return np.ascontiguousarray(
+        np.vstack([getattr(arrays, f.name) for f in dataclasses.fields(MuscleArrays)])
     )
 
 
@@ -330,8 +273,7 @@ class MuscleBank:
         self.k_f = self.state[self.K_F]  # [N] per unit activation (eq 31)
         self.f_p = self.state[self.F_P]  # [N] passive part
         self.v_m = self.state[self.V_M]  # [m/s] fibre velocities
-        self._fields = _fields(arrays)
-        self.params = np.ascontiguousarray(np.vstack(self._fields))  # (N_PARAMS, n), rows P_*
+        self.params = param_block(arrays)  # (N_PARAMS, n), rows P_*
 
     def reset(self, a: np.ndarray, l_mt: np.ndarray) -> None:
         """Set activations and put fibres in static equilibrium at musculotendon lengths l_mt."""
@@ -348,18 +290,9 @@ class MuscleBank:
     def contract(self, dt: float, l_mt: np.ndarray, v_mt: np.ndarray) -> None:
         """Advance fibres over dt [s] at musculotendon lengths [m] and velocities [m/s]."""
         contraction_kernel(
-            self.tendon,
-            dt,
-            self.a,
-            l_mt,
-            v_mt,
-            self.l_m,
-            *self._fields,
-            self.force,
-            self.k_f,
-            self.f_p,
-            self.v_m,
-        )
+            self.tendon, dt, self.a, l_mt, v_mt, self.l_m, self.params, self.force, self.k_f,
+            self.f_p, self.v_m,
+        )  # fmt: skip
 
 
 def muscle_arrays(p: BodyParams, n_arms: int) -> MuscleArrays:

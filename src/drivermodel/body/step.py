@@ -15,17 +15,6 @@ from __future__ import annotations
 
 from drivermodel._jit import jit
 from drivermodel.body.muscles import (
-    P_A_F,
-    P_EPS0_M,
-    P_EPS0_T,
-    P_F_LEN,
-    P_F_MAX,
-    P_GAMMA,
-    P_HEIGHT,
-    P_K_PE,
-    P_L_OPT,
-    P_L_SLACK,
-    P_V_MAX,
     S_A,
     S_F_P,
     S_FORCE,
@@ -110,28 +99,9 @@ def muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp):
         dl_dq,
     )
     contraction_kernel(
-        ic[IC_TENDON],
-        dt,
-        a,
-        st[S_L_MT],
-        st[S_V_MT],
-        st[S_L_M],
-        mp[P_F_MAX],
-        mp[P_L_OPT],
-        mp[P_L_SLACK],
-        mp[P_HEIGHT],
-        mp[P_V_MAX],
-        mp[P_A_F],
-        mp[P_F_LEN],
-        mp[P_GAMMA],
-        mp[P_K_PE],
-        mp[P_EPS0_M],
-        mp[P_EPS0_T],
-        force,
-        st[S_K_F],
-        st[S_F_P],
-        st[S_V_M],
-    )
+        ic[IC_TENDON], dt, a, st[S_L_MT], st[S_V_MT], st[S_L_M], mp, force, st[S_K_F],
+        st[S_F_P], st[S_V_M],
+    )  # fmt: skip
     for k in range(n_arms):
         t0 = 0.0
         t1 = 0.0
