@@ -78,6 +78,37 @@ def arm_geometry(p: BodyParams, n_arms: int) -> np.ndarray:
 
 
 @jit
+def cholesky_solve(a, n, rhs, out):
+    """Solve A out = rhs for the symmetric positive definite n x n block A = a[:n, :n] (its
+    lower triangle read) by Cholesky, the factor overwriting that triangle; out may be rhs
+    (solved in place). Returns False if a pivot is not positive (A not numerically positive
+    definite; out is then not a solution). Shared by the grips' Delassus solve and the QP."""
+    ok = True
+    for j in range(n):
+        s = a[j, j]
+        for m in range(j):
+            s -= a[j, m] * a[j, m]
+        ok = ok and s > 0.0
+        a[j, j] = math.sqrt(s) if s > 0.0 else math.nan
+        for i in range(j + 1, n):
+            s = a[i, j]
+            for m in range(j):
+                s -= a[i, m] * a[j, m]
+            a[i, j] = s / a[j, j]
+    for i in range(n):
+        s = rhs[i]
+        for m in range(i):
+            s -= a[i, m] * out[m]
+        out[i] = s / a[i, i]
+    for i in range(n - 1, -1, -1):
+        s = out[i]
+        for m in range(i + 1, n):
+            s -= a[m, i] * out[m]
+        out[i] = s / a[i, i]
+    return ok
+
+
+@jit
 def arm_ik_kernel(tx, ty, base, trans, arm, ex, ey, lh, out, row):
     """Closed-form IK of one arm (elbow-flexion-positive branch) into out[row].
 
@@ -265,27 +296,7 @@ def constrained_acceleration(q, v, tau, geo, con, radius, inertia, work, sol, ou
                 a2 = i12 * ja[j, 0] + i22 * ja[j, 1]
                 val += ja[i, 0] * a1 + ja[i, 1] * a2
             dmat[i, j] = val
-    # Cholesky solve D lambda = rhs (D symmetric positive definite)
-    for j in range(n_c):
-        s = dmat[j, j]
-        for m in range(j):
-            s -= dmat[j, m] * dmat[j, m]
-        dmat[j, j] = math.sqrt(s)
-        for i in range(j + 1, n_c):
-            s = dmat[i, j]
-            for m in range(j):
-                s -= dmat[i, m] * dmat[j, m]
-            dmat[i, j] = s / dmat[j, j]
-    for i in range(n_c):
-        s = rhs[i]
-        for m in range(i):
-            s -= dmat[i, m] * lam[m]
-        lam[i] = s / dmat[i, i]
-    for i in range(n_c - 1, -1, -1):
-        s = lam[i]
-        for m in range(i + 1, n_c):
-            s -= dmat[m, i] * lam[m]
-        lam[i] = s / dmat[i, i]
+    cholesky_solve(dmat, n_c, rhs, lam)  # D lambda = rhs (D symmetric positive definite)
     # a = a0 + M^-1 J_c^T lambda
     fw = 0.0
     for i in range(n_c):

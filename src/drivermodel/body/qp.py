@@ -57,6 +57,7 @@ import numpy as np
 import piqp
 
 from drivermodel._jit import jit
+from drivermodel.body.planar import cholesky_solve
 
 FALLBACK_EPS = 1e-6  # [(N m)^2] effort weight in the least-squares fallback, relative
 QP_SOLVERS = ("dual_newton", "piqp")  # registry of ``ActivationQP(solver=...)``
@@ -134,8 +135,8 @@ def _dual_point(A, b, w, lo, hi, lam, x, free, r):
 @jit
 def _newton_direction(A, w, free, r, h, step):
     """step = H^-1 (-r), H = sum_free A_i A_i^T / (2 w_i) (+ a 1e-10 share of every muscle's
-    term, so that H stays positive definite when the free columns do not span); Cholesky in h.
-    Returns False if H is not numerically positive definite."""
+    term, so that H stays positive definite when the free columns do not span); factored in h
+    (``planar.cholesky_solve``). Returns False if H is not numerically positive definite."""
     m, n = A.shape
     for k in range(m):
         for j in range(k + 1):
@@ -143,29 +144,9 @@ def _newton_direction(A, w, free, r, h, step):
             for i in range(n):
                 s += A[k, i] * A[j, i] * ((free[i] + 1e-10) / (2.0 * w[i]))
             h[k, j] = s
-    for j in range(m):
-        s = h[j, j]
-        for p in range(j):
-            s -= h[j, p] * h[j, p]
-        if not s > 0.0:
-            return False
-        h[j, j] = math.sqrt(s)
-        for i in range(j + 1, m):
-            s = h[i, j]
-            for p in range(j):
-                s -= h[i, p] * h[j, p]
-            h[i, j] = s / h[j, j]
-    for i in range(m):
-        s = -r[i]
-        for p in range(i):
-            s -= h[i, p] * step[p]
-        step[i] = s / h[i, i]
-    for i in range(m - 1, -1, -1):
-        s = step[i]
-        for p in range(i + 1, m):
-            s -= h[p, i] * step[p]
-        step[i] = s / h[i, i]
-    return True
+    for k in range(m):
+        step[k] = -r[k]
+    return cholesky_solve(h, m, step, step)
 
 
 @jit
