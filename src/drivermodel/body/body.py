@@ -168,6 +168,11 @@ class Body(Hands):
             np.zeros((self.n_arms, N_WORK)), np.zeros(SOLVE_SCRATCH), self.acc,
         )  # fmt: skip
         self._kernel_args = (self._ring_q, self._ring_v, self._ring_i, *self._step_args)
+        # the controller's arguments after the state and the target (updated in place)
+        self._control_args = (
+            self.paths.dl_dq, self.bank.k_f, self.bank.f_p, self.n_per_arm, self._a_mat,
+            self._b_vec,
+        )  # fmt: skip
         self.reset(0.0)
 
     # ------------------------------------------------------------------ state and targets
@@ -282,18 +287,7 @@ class Body(Hands):
         q_s, v_s = self._sensed()
         theta_d, rate_d, accel_d = self._update_grips() if self.regrip.enabled else self._target
         self.controller.compute(
-            q_s,
-            v_s,
-            theta_d,
-            rate_d,
-            accel_d,
-            external_wheel_torque,
-            self.paths.dl_dq,
-            self.bank.k_f,
-            self.bank.f_p,
-            self.n_per_arm,
-            self._a_mat,
-            self._b_vec,
+            q_s, v_s, theta_d, rate_d, accel_d, external_wheel_torque, *self._control_args
         )
         self.a_tilde[:] = self.qp.solve(self._a_mat, self._b_vec)
         self.qp_fallback = self.qp.fallback

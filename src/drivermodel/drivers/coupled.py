@@ -141,6 +141,7 @@ class CoupledDriver:
             *(f"act_{n}" for n in names),
             *self._grip_columns(),
         )
+        self._act_columns = tuple(f"act_{n}" for n in names)
         self.phase = "approaching"
         self.pedal = -1.0
         self.t_arrive: float | None = None
@@ -372,8 +373,7 @@ class CoupledDriver:
             "q_des_elbow": float(q_des[RIGHT, ELBOW]),
             "qp_fallback": b.qp_fallback,
         }
-        for name, a in zip(b.muscle_names, b.activations, strict=True):
-            row[f"act_{name}"] = float(a)
+        row.update(zip(self._act_columns, b.activations.tolist(), strict=True))
         tags = ("r", "l")[: b.n_arms]
         for t, state, rim in zip(tags, b.grip_states, b.hand_rim_angles(), strict=True):
             row[f"grip_{t}"] = state  # regrip state of the hand (body/regrip.py)
