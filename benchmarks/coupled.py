@@ -263,7 +263,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{out['tight_left']['rtf_loop_only']:.1f})"
     )
     if args.rtf_only:
-        print(f"rtf {out['rtf']:.2f}, rtf_tight_left {out['rtf_tight_left']:.2f} (targets >= 20)")
+        print(f"rtf {out['rtf']:.2f}, rtf_tight_left {out['rtf_tight_left']:.2f} (target >= 60)")
         if args.json:
             args.json.write_text(json.dumps(out, indent=2))
         return 0
@@ -293,7 +293,7 @@ def main(argv: list[str] | None = None) -> int:
         )
         print(f"variant {name:>22}: rtf {rtf:5.2f} ({desc})")
     print(
-        f"rtf {out['rtf']:.2f}, rtf_tight_left {out['rtf_tight_left']:.2f} (targets >= 20), "
+        f"rtf {out['rtf']:.2f}, rtf_tight_left {out['rtf_tight_left']:.2f} (issue 17: rtf >= 60), "
         f"ratio_vs_sumo {out['ratio_vs_sumo']:.1f}"
     )
     if args.profile:
