@@ -87,6 +87,8 @@ from drivermodel.errors import InputError
 from drivermodel.polyline import Polyline
 from drivermodel.traffic import ConflictObservation, PerceptionSnapshot
 from drivermodel.vehicle.control import SpeedController, pedal_for_acceleration, pure_pursuit
+from drivermodel.vehicle.params import VehicleParams
+from drivermodel.vehicle.state import VehicleState
 from drivermodel.vehicle.vehicle import Vehicle, check_inputs, run_kernel
 
 GOAL_LAG = 0.3  # [rad] a wheel lagging its target more than this plans the regrips for it
@@ -399,6 +401,16 @@ class CoupledDriver:
                 n for n, m in zip(self.body.muscle_names, self.left, strict=True) if m
             ],
         }
+
+
+def warm_up_fused_steps(body: Body) -> None:
+    """Load the fused body + vehicle steps' kernel (from numba's cache, or compile it) for the
+    array types of ``body``, stepping nothing (n = 0): a process's warm-up calls this, so that
+    its first coupled run does not pay it."""
+    k, s, o = Vehicle(VehicleParams(), VehicleState(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)).kernel_arrays(
+        1e-3
+    )
+    _body_vehicle_steps(0, 1e-3, 0.0, 0.0, k, s, o, *body.step_kernel_args(1e-3))
 
 
 @jit

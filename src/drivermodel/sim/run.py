@@ -175,4 +175,5 @@ def warm_up() -> float:
     body.set_wheel_target(0.0)
     body.control(0.0)
     body.step(1e-3, 0.0)
+    drivermodel.drivers.coupled.warm_up_fused_steps(body)  # the coupled driver's body steps
     return time.perf_counter() - t0
