@@ -29,7 +29,7 @@ from drivermodel.body.muscles import (
 from drivermodel.body.params import BodyParams
 from drivermodel.body.paths import MusclePaths
 from drivermodel.body.planar import N_CON, N_WORK, SOLVE_SCRATCH, arm_geometry
-from drivermodel.body.qp import ActivationQP
+from drivermodel.body.qp import QP_SOLVERS, ActivationQP
 from drivermodel.body.regrip import REGRIP_STRATEGIES, RegripParams, RegripPlanner
 from drivermodel.body.step import (
     FC_A_MIN,
@@ -49,6 +49,7 @@ from drivermodel.body.step import (
     IC_TENDON,
     N_FC,
     N_IC,
+    body_step_delayed,
     body_step_kernel,
 )
 from drivermodel.errors import InputError
@@ -75,6 +76,7 @@ def _validate(p: BodyParams) -> None:
         ("activation_model", p.activation_model in ACTIVATION_MODELS, one_of(ACTIVATION_MODELS)),
         ("control_law", p.control_law in CONTROL_LAWS, one_of(CONTROL_LAWS)),
         ("task_space", p.task_space in TASK_SPACES, one_of(TASK_SPACES)),
+        ("qp_solver", p.qp_solver in QP_SOLVERS, one_of(QP_SOLVERS)),
         ("control_period", p.control_period > 0.0, "a number > 0 [s]"),
         ("delay", p.delay >= 0.0, "a number >= 0 [s]"),
         ("strength_scale", p.strength_scale > 0.0, "a number > 0"),
@@ -131,7 +133,9 @@ class Body(Hands):
         self._con = np.zeros((self.n_arms, N_CON))  # planar: the grips, set by ``Hands``
         self._hand_xy = np.zeros((self.n_arms, 2))  # [m] scratch of ``hand_rim_angles``
         weights = arrays.f_max * arrays.l_opt if p.volume_weighted else None
-        self.qp = ActivationQP(len(self.muscle_names), 2 * self.n_arms, weights, p.min_activation)
+        self.qp = ActivationQP(
+            len(self.muscle_names), 2 * self.n_arms, weights, p.min_activation, p.qp_solver
+        )
         self.controller = TaskController(self.model, self.hand_frames, p)
         self.regrip = RegripPlanner(p, p.regrip, regrip or RegripParams())
         # every hand's grip as a Pinocchio constraint (the description; diagnostics, tests)
@@ -154,7 +158,7 @@ class Body(Hands):
         self._delay_steps = 0
         self._ring_q = np.zeros((1, nq))
         self._ring_v = np.zeros((1, nq))
-        self._ring_i = 0
+        self._ring_i = np.zeros(2, np.int64)  # the delay ring's slot, the delay in steps
         self._dt_ring: float | None = None
         self._target = (0.0, 0.0, 0.0)
         # the step kernel's arguments, bound once (all of them are updated in place)
@@ -162,6 +166,12 @@ class Body(Hands):
             ic, fc, self.q, self.v, self.a_tilde, st, self.paths.dl_dq, self.tau,
             *self.paths.kernel_blocks(), self.bank.params, self._geo, self._con,
             np.zeros((self.n_arms, N_WORK)), np.zeros(SOLVE_SCRATCH), self.acc,
+        )  # fmt: skip
+        self._kernel_args = (self._ring_q, self._ring_v, self._ring_i, *self._step_args)
+        # the controller's arguments after the state and the target (updated in place)
+        self._control_args = (
+            self.paths.dl_dq, self.bank.k_f, self.bank.f_p, self.n_per_arm, self._a_mat,
+            self._b_vec,
         )  # fmt: skip
         self.reset(0.0)
 
@@ -222,7 +232,7 @@ class Body(Hands):
         self.bank.reset(
             np.full(len(self.muscle_names), self.params.min_activation), self.paths.length
         )
-        self._ring_i = 0
+        self._ring_i[0] = 0
         self._dt_ring = None
         self.control(0.0)
         for _ in range(3):  # start from the activations that hold the posture
@@ -268,26 +278,16 @@ class Body(Hands):
     def _sensed(self) -> tuple[np.ndarray, np.ndarray]:
         if self._delay_steps == 0 or self._dt_ring is None:
             return self.q, self.v
-        j = (self._ring_i - self._delay_steps) % self._ring_q.shape[0]
+        j = (int(self._ring_i[0]) - self._delay_steps) % self._ring_q.shape[0]
         return self._ring_q[j], self._ring_v[j]
 
     def control(self, external_wheel_torque: float) -> None:
-        """One control step: task-space CMC -> QP (piqp) -> held activations a~ (eq 17-32)."""
+        """One control step: task-space CMC -> QP (``qp_solver``) -> held activations a~
+        (eq 17-32)."""
         q_s, v_s = self._sensed()
         theta_d, rate_d, accel_d = self._update_grips() if self.regrip.enabled else self._target
         self.controller.compute(
-            q_s,
-            v_s,
-            theta_d,
-            rate_d,
-            accel_d,
-            external_wheel_torque,
-            self.paths.dl_dq,
-            self.bank.k_f,
-            self.bank.f_p,
-            self.n_per_arm,
-            self._a_mat,
-            self._b_vec,
+            q_s, v_s, theta_d, rate_d, accel_d, external_wheel_torque, *self._control_args
         )
         self.a_tilde[:] = self.qp.solve(self._a_mat, self._b_vec)
         self.qp_fallback = self.qp.fallback
@@ -300,13 +300,24 @@ class Body(Hands):
         """
         if self._dt_ring is None:
             self._init_delay(dt)
-        wheel = body_step_kernel(dt, external_wheel_torque, *self._step_args)
+        wheel = body_step_delayed(dt, external_wheel_torque, *self._kernel_args)
         self.time += dt
-        if self._delay_steps:
-            i = self._ring_i = (self._ring_i + 1) % self._ring_q.shape[0]
-            self._ring_q[i] = self.q
-            self._ring_v[i] = self.v
         return wheel
+
+    def step_kernel_args(self, dt: float) -> tuple:
+        """The arguments of ``step.body_step_delayed`` after (dt, tau_ext), for a caller that
+        runs body steps of dt [s] inside its own compiled loop (the coupled driver fuses them
+        with the vehicle's, ``drivers/coupled.py``); every array is the body's own, advanced
+        in place. After n such steps the caller calls ``advance_time(dt, n)``."""
+        if self._dt_ring is None:
+            self._init_delay(dt)
+        return self._kernel_args
+
+    def advance_time(self, dt: float, n: int) -> None:
+        """The body's clock after n steps of dt [s] run through ``step_kernel_args`` (added
+        step by step, as ``step`` adds it)."""
+        for _ in range(n):
+            self.time += dt
 
     def _init_delay(self, dt: float) -> None:
         self._dt_ring = dt
@@ -314,4 +325,5 @@ class Body(Hands):
         size = self._delay_steps + 1
         self._ring_q = np.tile(self.q, (size, 1))
         self._ring_v = np.tile(self.v, (size, 1))
-        self._ring_i = 0
+        self._ring_i[:] = (0, self._delay_steps)
+        self._kernel_args = (self._ring_q, self._ring_v, self._ring_i, *self._step_args)

@@ -15,17 +15,6 @@ from __future__ import annotations
 
 from drivermodel._jit import jit
 from drivermodel.body.muscles import (
-    P_A_F,
-    P_EPS0_M,
-    P_EPS0_T,
-    P_F_LEN,
-    P_F_MAX,
-    P_GAMMA,
-    P_HEIGHT,
-    P_K_PE,
-    P_L_OPT,
-    P_L_SLACK,
-    P_V_MAX,
     S_A,
     S_F_P,
     S_FORCE,
@@ -110,28 +99,9 @@ def muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp):
         dl_dq,
     )
     contraction_kernel(
-        ic[IC_TENDON],
-        dt,
-        a,
-        st[S_L_MT],
-        st[S_V_MT],
-        st[S_L_M],
-        mp[P_F_MAX],
-        mp[P_L_OPT],
-        mp[P_L_SLACK],
-        mp[P_HEIGHT],
-        mp[P_V_MAX],
-        mp[P_A_F],
-        mp[P_F_LEN],
-        mp[P_GAMMA],
-        mp[P_K_PE],
-        mp[P_EPS0_M],
-        mp[P_EPS0_T],
-        force,
-        st[S_K_F],
-        st[S_F_P],
-        st[S_V_M],
-    )
+        ic[IC_TENDON], dt, a, st[S_L_MT], st[S_V_MT], st[S_L_M], mp, force, st[S_K_F],
+        st[S_F_P], st[S_V_M],
+    )  # fmt: skip
     for k in range(n_arms):
         t0 = 0.0
         t1 = 0.0
@@ -161,3 +131,24 @@ def body_step_kernel(
         v[i] += acc[i] * dt
         q[i] += v[i] * dt
     return q[0]
+
+
+@jit
+def body_step_delayed(
+    dt, tau_ext, ring_q, ring_v, ring_i, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp,
+    geo, con, work, sol, acc,
+):  # fmt: skip
+    """``body_step_kernel``, then, with a sensorimotor delay (ring_i = (index, delay steps),
+    delay steps > 0), the new (q, v) into the next slot of the delay ring (ring_q, ring_v)
+    that the controller senses from. Returns the wheel angle [rad]. ``Body.step`` is this
+    call; a caller that fuses body steps with its own in one compiled loop calls it too."""
+    wheel = body_step_kernel(
+        dt, tau_ext, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, geo, con, work, sol, acc
+    )
+    if ring_i[1] > 0:
+        i = (ring_i[0] + 1) % ring_q.shape[0]
+        ring_i[0] = i
+        for j in range(q.shape[0]):
+            ring_q[i, j] = q[j]
+            ring_v[i, j] = v[j]
+    return wheel
