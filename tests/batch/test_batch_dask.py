@@ -68,12 +68,14 @@ def raise_on_seed_2(scenario, runs_dir):
 
 def fail_unless_warm(scenario, runs_dir):
     """The real run, after checking that the worker was warmed up before its first task."""
-    step, coupled = (sys.modules.get(f"drivermodel.{m}") for m in ("body.step", "drivers.coupled"))
+    step, coupled = (
+        sys.modules.get(f"drivermodel.{m}") for m in ("body.step", "drivers.fused_steps")
+    )
     loaded = (
         step is not None
         and coupled is not None
         and step.body_step_delayed.overloads  # the body's step kernel (Body.step)
-        and coupled._body_vehicle_steps.overloads  # the coupled driver's fused steps
+        and coupled.body_vehicle_steps.overloads  # the coupled driver's fused steps
     )
     if not loaded or "libsumo" not in sys.modules:
         raise RuntimeError("worker not warmed up before its first task")

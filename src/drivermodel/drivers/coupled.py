@@ -75,21 +75,18 @@ from typing import Any
 
 import numpy as np
 
-from drivermodel._jit import jit
 from drivermodel.body.body import ELBOW, RIGHT, SHOULDER, Body
-from drivermodel.body.step import body_step_delayed
 from drivermodel.cognition import DecisionProcess, GapEvidence, get_phenotype
 from drivermodel.drivers.approach import Approach, judge_gap
 from drivermodel.drivers.base import DriverContext
 from drivermodel.drivers.coupled_params import CoupledParams
+from drivermodel.drivers.fused_steps import body_vehicle_steps
 from drivermodel.drivers.steering_preview import CurvaturePreview
 from drivermodel.errors import InputError
 from drivermodel.polyline import Polyline
 from drivermodel.traffic import ConflictObservation, PerceptionSnapshot
 from drivermodel.vehicle.control import SpeedController, pedal_for_acceleration, pure_pursuit
-from drivermodel.vehicle.params import VehicleParams
-from drivermodel.vehicle.state import VehicleState
-from drivermodel.vehicle.vehicle import Vehicle, check_inputs, run_kernel
+from drivermodel.vehicle.vehicle import Vehicle, check_inputs
 
 GOAL_LAG = 0.3  # [rad] a wheel lagging its target more than this plans the regrips for it
 V_CAP_MIN = 0.5  # [m/s] the speed cap never goes below a crawl
@@ -344,12 +341,12 @@ class CoupledDriver:
     def integrate(self, vehicle: Vehicle, dt: float, n: int) -> None:
         """The body and the vehicle together at every body step: the wheel the arms turn
         steers the car, whose self-aligning torque loads the wheel. The n steps run in one
-        compiled call (``_body_vehicle_steps``), the same steps as n of ``body_step`` then
-        ``vehicle.step``."""
+        compiled call (``fused_steps.body_vehicle_steps``), the same steps as n of
+        ``body_step`` then ``vehicle.step``."""
         args = self.body.step_kernel_args(dt)
         k, s, o = vehicle.kernel_arrays(dt)
         pedal = float(self.pedal)
-        done, fed, wheel = _body_vehicle_steps(n, dt, float(o[5]), pedal, k, s, o, *args)
+        done, fed, wheel = body_vehicle_steps(n, dt, float(o[5]), pedal, k, s, o, *args)
         self.body.advance_time(dt, min(done + 1, n))
         if n > 0:
             self._sat = fed
@@ -401,31 +398,3 @@ class CoupledDriver:
                 n for n, m in zip(self.body.muscle_names, self.left, strict=True) if m
             ],
         }
-
-
-def warm_up_fused_steps(body: Body) -> None:
-    """Load the fused body + vehicle steps' kernel (from numba's cache, or compile it) for the
-    array types of ``body``, stepping nothing (n = 0): a process's warm-up calls this, so that
-    its first coupled run does not pay it."""
-    k, s, o = Vehicle(VehicleParams(), VehicleState(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)).kernel_arrays(
-        1e-3
-    )
-    _body_vehicle_steps(0, 1e-3, 0.0, 0.0, k, s, o, *body.step_kernel_args(1e-3))
-
-
-@jit
-def _body_vehicle_steps(n, dt, sat, pedal, k, s, o, *body):
-    """n body steps (``step.body_step_delayed``; ``body`` = ``Body.step_kernel_args``), each
-    followed by a vehicle step (``vehicle.run_kernel``) with the wheel angle it produced,
-    whose self-aligning torque [N m] loads the next body step. Returns (vehicle steps done:
-    n, or fewer if a wheel angle or the pedal was NaN (the body has then made one more), the
-    torque fed to the last body step, the last wheel angle [rad])."""
-    wheel = 0.0
-    fed = sat
-    for j in range(n):
-        fed = sat
-        wheel = body_step_delayed(dt, sat, *body)
-        if wheel != wheel or pedal != pedal:
-            return j, fed, wheel
-        sat = run_kernel(k, s, o, wheel, pedal, dt, 1)
-    return n, fed, wheel

@@ -165,6 +165,7 @@ def warm_up() -> float:
     t0 = time.perf_counter()
     import drivermodel.drivers.baseline  # noqa: F401
     import drivermodel.drivers.coupled  # noqa: F401  (imports the body and cognition)
+    import drivermodel.drivers.fused_steps
     import drivermodel.metrics  # noqa: F401
     from drivermodel.body import Body, BodyParams
     from drivermodel.traffic.sumo import libsumo
@@ -175,5 +176,5 @@ def warm_up() -> float:
     body.set_wheel_target(0.0)
     body.control(0.0)
     body.step(1e-3, 0.0)
-    drivermodel.drivers.coupled.warm_up_fused_steps(body)  # the coupled driver's body steps
+    drivermodel.drivers.fused_steps.warm_up_fused_steps(body)  # the coupled driver's body steps
     return time.perf_counter() - t0
