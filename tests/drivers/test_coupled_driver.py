@@ -52,6 +52,10 @@ def test_presets_and_validation() -> None:
         ({"cognition": {"no_such": 1.0}}, "driver.params.cognition.no_such"),
         ({"phenotype": "reckless"}, "driver.params.phenotype"),
         ({"body": {"no_such": 1.0}}, "driver.params.body.no_such"),
+        ({"body": {"tendon_model": "springy"}}, "driver.params.body.tendon_model"),
+        ({"body": {"k_a": "high"}}, "driver.params.body.k_a"),
+        ({"body": {"delay": -0.01}}, "driver.params.body.delay"),
+        ({"body": {"regrip": "push_pull", "task_space": "rim"}}, "driver.params.body.regrip"),
     ],
 )
 def test_bad_component_overrides_are_errors_of_the_scenario_file(override, field) -> None:

@@ -15,22 +15,20 @@ import math
 import numpy as np
 import pinocchio as pin
 
-from drivermodel.body.control import TASK_SPACES, TaskController
+from drivermodel.body.control import TaskController
 from drivermodel.body.hands import Hands
 from drivermodel.body.multibody import arm_ik, build_model, grip_constraints, hand_grip_angles
 from drivermodel.body.muscles import (
-    ACTIVATION_MODELS,
     S_L_MT,
     S_V_MT,
-    TENDON_MODELS,
     MuscleBank,
     muscle_arrays,
 )
-from drivermodel.body.params import BodyParams
+from drivermodel.body.params import CONTROL_LAWS, BodyParams, check_body_params
 from drivermodel.body.paths import MusclePaths
 from drivermodel.body.planar import N_CON, N_WORK, SOLVE_SCRATCH, arm_geometry
-from drivermodel.body.qp import QP_SOLVERS, ActivationQP
-from drivermodel.body.regrip import REGRIP_STRATEGIES, RegripParams, RegripPlanner
+from drivermodel.body.qp import ActivationQP
+from drivermodel.body.regrip import RegripParams, RegripPlanner
 from drivermodel.body.step import (
     FC_A_MIN,
     FC_DAMPING,
@@ -52,7 +50,6 @@ from drivermodel.body.step import (
     body_step_delayed,
     body_step_kernel,
 )
-from drivermodel.errors import InputError
 
 __all__ = ["CONTROL_LAWS", "ELBOW", "LEFT", "RIGHT", "SHOULDER", "Body", "body_step_kernel"]
 
@@ -62,36 +59,6 @@ SHOULDER, ELBOW = 0, 1
 
 _muscle_arrays = muscle_arrays  # the earlier private name (analysis scripts, tests)
 
-CONTROL_LAWS = ("cmc", "simplified")
-#: how the user writes a body parameter (the coupled driver's ``[driver.params.body]``)
-FIELD_PREFIX = "driver.params.body."
-
-
-def _validate(p: BodyParams) -> None:
-    def one_of(names: object) -> str:
-        return "one of " + ", ".join(repr(n) for n in names)
-
-    checks = (
-        ("tendon_model", p.tendon_model in TENDON_MODELS, one_of(TENDON_MODELS)),
-        ("activation_model", p.activation_model in ACTIVATION_MODELS, one_of(ACTIVATION_MODELS)),
-        ("control_law", p.control_law in CONTROL_LAWS, one_of(CONTROL_LAWS)),
-        ("task_space", p.task_space in TASK_SPACES, one_of(TASK_SPACES)),
-        ("qp_solver", p.qp_solver in QP_SOLVERS, one_of(QP_SOLVERS)),
-        ("control_period", p.control_period > 0.0, "a number > 0 [s]"),
-        ("delay", p.delay >= 0.0, "a number >= 0 [s]"),
-        ("strength_scale", p.strength_scale > 0.0, "a number > 0"),
-        ("tau_act", 0.0 < p.tau_act < p.tau_deact, "0 < tau_act < tau_deact [s]"),
-        ("regrip", p.regrip in REGRIP_STRATEGIES, one_of(REGRIP_STRATEGIES)),
-        (
-            "regrip",
-            p.regrip == "none" or (p.two_hands and p.task_space == "hand"),
-            "'none' unless two_hands and task_space = 'hand' (a free hand needs the 2-D task)",
-        ),
-    )
-    for name, ok, accepted in checks:
-        if not ok:
-            raise InputError(None, FIELD_PREFIX + name, getattr(p, name), accepted)
-
 
 class Body(Hands):
     """Arm(s) + steering wheel, muscles and task-space muscle control.
@@ -100,7 +67,7 @@ class Body(Hands):
     """
 
     def __init__(self, params: BodyParams, regrip: RegripParams | None = None) -> None:
-        _validate(params)
+        check_body_params(params)
         self.params = p = params
         self.model, self.hand_frames = build_model(p)  # built once; Data per consumer
         self.n_arms = 2 if p.two_hands else 1

@@ -36,12 +36,11 @@ import pinocchio as pin
 from drivermodel._jit import jit
 from drivermodel.body.multibody import arm_base_placement, hand_grip_angles
 from drivermodel.body.muscle_set import ELBOW_IN_HUMERUS
-from drivermodel.body.params import BodyParams
+from drivermodel.body.params import TASK_SPACES, BodyParams
 from drivermodel.body.planar import N_WORK, arm_geometry, arm_ik_kernel, world_terms
 
 __all__ = ["TASK_SPACES", "TaskController", "arm_ik_kernel", "control_kernel", "task_kernel"]
 
-TASK_SPACES = {"hand": 0, "rim": 1}  # registry: task-space choice -> kernel code
 
 # layout of the float parameter vector handed to the kernel
 (

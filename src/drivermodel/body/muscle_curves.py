@@ -45,8 +45,6 @@ F_TOE = 0.33  # Thelen 2003 tendon toe-region force (normalised)
 K_TOE = 3.0  # Thelen 2003 tendon toe-region shape factor
 MIN_COS_ALPHA = 0.1  # pennation is capped at acos(0.1), as OpenSim caps it below 90 deg
 
-ACTIVATION_MODELS = {"paper": 0, "thelen": 1, "zajac": 2}  # registry: name -> kernel code
-
 
 @jit
 def f_active_length(l_norm, gamma):

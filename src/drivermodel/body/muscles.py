@@ -19,7 +19,6 @@ import numpy as np
 
 from drivermodel._jit import jit
 from drivermodel.body.muscle_curves import (
-    ACTIVATION_MODELS,
     F_TOE,
     K_TOE,
     MIN_COS_ALPHA,
@@ -33,7 +32,7 @@ from drivermodel.body.muscle_curves import (
     thelen_step_time,
 )
 from drivermodel.body.muscle_set import SHOULDER_REFERENCE_ANGLE
-from drivermodel.body.params import BodyParams
+from drivermodel.body.params import ACTIVATION_MODELS, TENDON_MODELS, BodyParams
 from drivermodel.body.paths import MusclePaths
 
 __all__ = [
@@ -43,7 +42,6 @@ __all__ = [
     "thelen_step_time",
 ]  # fmt: skip
 
-TENDON_MODELS = {"rigid": 0, "elastic": 1}
 
 # rows of ``MuscleBank.state`` and of ``MuscleBank.params`` (the fields of MuscleArrays, in
 # order): named offsets shared by the fused body kernel and its caller

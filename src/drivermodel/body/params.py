@@ -8,9 +8,24 @@ sits at (shoulder_x, shoulder_y), the left one mirrored at (-shoulder_x, shoulde
 
 from __future__ import annotations
 
+import dataclasses
+import math
+import numbers
 from dataclasses import dataclass, field
 
 from drivermodel.body.muscle_set import MuscleSpec, default_muscles
+from drivermodel.errors import InputError
+
+# The body's named choices, held here (no kernels imported) so that a scenario's body overrides
+# are checked when it is loaded. Where a kernel branches on the choice, its code is the value.
+TENDON_MODELS = {"rigid": 0, "elastic": 1}  # muscles.py
+ACTIVATION_MODELS = {"paper": 0, "thelen": 1, "zajac": 2}  # muscle_curves.activation_kernel
+TASK_SPACES = {"hand": 0, "rim": 1}  # control.py
+CONTROL_LAWS = ("cmc", "simplified")  # control.py
+QP_SOLVERS = ("dual_newton", "piqp")  # qp.ActivationQP(solver=...)
+REGRIP_STRATEGIES = ("none", "hand_over_hand", "push_pull")  # regrip.py
+#: how the user writes a body parameter (the coupled driver's ``[driver.params.body]``)
+FIELD_PREFIX = "driver.params.body."
 
 
 @dataclass(frozen=True)
@@ -91,3 +106,53 @@ class BodyParams:
     qp_solver: str = "dual_newton"
     # --- regrip (issue 12; body/regrip.py)
     regrip: str = "none"  # "none" | "hand_over_hand" | "push_pull" (two hands only)
+
+
+def _one_of(names: object) -> str:
+    return "one of " + ", ".join(repr(n) for n in names)
+
+
+def _type_error(p: BodyParams) -> tuple[str, str] | None:
+    """The first field whose value is not of its declared kind (number, bool, name)."""
+    for f in dataclasses.fields(p):
+        v = getattr(p, f.name)
+        if f.type == "float":
+            if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
+                return f.name, "a finite number"
+        elif f.type == "bool" and not isinstance(v, bool):
+            return f.name, "true or false"
+        elif f.type == "str" and not isinstance(v, str):
+            return f.name, "a name (string)"
+    return None
+
+
+def check_body_params(p: BodyParams, file: object = None) -> None:
+    """Raise ``InputError`` naming the first bad field as the user writes it
+    (``driver.params.body.X``) and what it accepts. ``file``: the scenario file, when known."""
+    bad = _type_error(p)
+    if bad is None:
+        checks = (
+            ("tendon_model", p.tendon_model in TENDON_MODELS, _one_of(TENDON_MODELS)),
+            (
+                "activation_model",
+                p.activation_model in ACTIVATION_MODELS,
+                _one_of(ACTIVATION_MODELS),
+            ),
+            ("control_law", p.control_law in CONTROL_LAWS, _one_of(CONTROL_LAWS)),
+            ("task_space", p.task_space in TASK_SPACES, _one_of(TASK_SPACES)),
+            ("qp_solver", p.qp_solver in QP_SOLVERS, _one_of(QP_SOLVERS)),
+            ("control_period", p.control_period > 0.0, "a number > 0 [s]"),
+            ("delay", p.delay >= 0.0, "a number >= 0 [s]"),
+            ("strength_scale", p.strength_scale > 0.0, "a number > 0"),
+            ("tau_act", 0.0 < p.tau_act < p.tau_deact, "0 < tau_act < tau_deact [s]"),
+            ("regrip", p.regrip in REGRIP_STRATEGIES, _one_of(REGRIP_STRATEGIES)),
+            (
+                "regrip",
+                p.regrip == "none" or (p.two_hands and p.task_space == "hand"),
+                "'none' unless two_hands and task_space = 'hand' (a free hand needs the 2-D task)",
+            ),
+        )
+        bad = next(((name, accepted) for name, ok, accepted in checks if not ok), None)
+    if bad is not None:
+        name, accepted = bad
+        raise InputError(file, FIELD_PREFIX + name, getattr(p, name), accepted)

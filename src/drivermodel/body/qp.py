@@ -57,10 +57,10 @@ import numpy as np
 import piqp
 
 from drivermodel._jit import jit
+from drivermodel.body.params import QP_SOLVERS
 from drivermodel.body.planar import cholesky_solve
 
 FALLBACK_EPS = 1e-6  # [(N m)^2] effort weight in the least-squares fallback, relative
-QP_SOLVERS = ("dual_newton", "piqp")  # registry of ``ActivationQP(solver=...)``
 NEWTON_TOL = 1e-12  # [-] ||A a - b||_inf on the scaled rows (activation units) that certifies
 NEWTON_MAX_ITER = 30  # Newton steps before the step goes to piqp
 BOX_MARGIN = 1e-3  # [-] an activation above 1 - this keeps the next step on the full box

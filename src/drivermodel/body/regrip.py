@@ -41,9 +41,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drivermodel.body.multibody import arm_ik, hand_grip_angles
-from drivermodel.body.params import BodyParams
+from drivermodel.body.params import REGRIP_STRATEGIES, BodyParams
 
-REGRIP_STRATEGIES = ("none", "hand_over_hand", "push_pull")
 GRIP_STATES = ("gripped", "releasing", "moving", "grasping")
 HOLDING = ("gripped", "releasing", "grasping")  # states with the grip constraint active
 

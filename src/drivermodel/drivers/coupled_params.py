@@ -11,7 +11,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from drivermodel.body.params import BodyParams
+from drivermodel.body.params import BodyParams, check_body_params
 from drivermodel.drivers.approach import STOP_STYLES, StopStyle
 from drivermodel.errors import InputError
 
@@ -138,7 +138,7 @@ class CoupledParams(BaseModel):
         """Resolve the decision phenotype with its overrides, and the body overrides' names, so
         that a bad one is an input error of the scenario file rather than a failed run.
 
-        (The body's value checks need the compiled body and run when the driver is built.)
+        The body's overrides are checked here too, by name and value (``check_body_params``).
         """
         from drivermodel.cognition import get_phenotype
 
@@ -153,6 +153,8 @@ class CoupledParams(BaseModel):
         for key, value in self.body.items():
             if key not in names:
                 raise InputError(file, f"driver.params.body.{key}", value, "a field of BodyParams")
+        # the body's values, with its phenotype's (the arm control period is the scenario's)
+        check_body_params(self.body_params(BodyParams().control_period), file)
 
     def body_params(self, control_step: float) -> BodyParams:
         name = self.body_phenotype or self.preset.partition("-")[0]
