@@ -43,6 +43,7 @@ class Driver(Protocol):
     trace_columns: tuple[str, ...]
     phase: str
     wheel_angle: float  # [rad] steering-wheel angle command (or the body's wheel angle)
+    wheel_rate: float  # [rad/s] its rate (over the last control step, or the body's)
     pedal: float  # [-1, 1] + throttle, - brake
     t_arrive: float | None  # [s] when the ego stood at its stop line
     t_go: float | None  # [s] when the driver decided to go

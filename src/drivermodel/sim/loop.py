@@ -147,7 +147,7 @@ def simulate(
             "yaw_rate": st.r,
             "lat_acc": vehicle.lateral_acceleration,
             "wheel_angle": w,
-            "wheel_rate": getattr(driver, "wheel_rate", None),
+            "wheel_rate": driver.wheel_rate,
             "pedal": driver.pedal,
             "path_s": s,
             "lateral_offset": offset,
