@@ -64,6 +64,9 @@ def test_bad_component_overrides_are_errors_of_the_scenario_file(override, field
     with pytest.raises(InputError) as err:
         validate_driver("coupled", params, Path("s.toml"))
     assert err.value.file == "s.toml" and err.value.field == field
+    if field.endswith(".no_such") and "body" in field:
+        assert err.value.accepted.startswith("not a field of the body's parameters")
+        assert "k_a" in err.value.accepted  # the accepted names are listed
     with pytest.raises(InputError) as err:
         load_scenario(TWOWAY, {f"driver.params.{k}": v for k, v in params.items()})
     assert err.value.field == field and err.value.file.endswith("coupled_twoway.toml")

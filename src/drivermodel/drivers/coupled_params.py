@@ -13,7 +13,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from drivermodel.body.params import BodyParams, check_body_params
 from drivermodel.drivers.approach import STOP_STYLES, StopStyle
-from drivermodel.errors import InputError
+from drivermodel.errors import InputError, unknown_field
 
 #: [1/s per unit of summed activation] body -> cognition coupling strengths (Fig 9-10 "weak",
 #: "strong"); the paper gives no values. The left-minus-right activation difference in a turn
@@ -152,7 +152,8 @@ class CoupledParams(BaseModel):
         names = {f.name for f in dataclasses.fields(BodyParams)}
         for key, value in self.body.items():
             if key not in names:
-                raise InputError(file, f"driver.params.body.{key}", value, "a field of BodyParams")
+                accepted = unknown_field(key, names, "the body's parameters (body/params.py)")
+                raise InputError(file, f"driver.params.body.{key}", value, accepted)
         # the body's values, with its phenotype's (the arm control period is the scenario's)
         check_body_params(self.body_params(BodyParams().control_period), file)
 
