@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from drivermodel._jit import jit
 from drivermodel.polyline import Polyline
 
 Array = NDArray[np.float64]
@@ -63,38 +64,79 @@ def points_in_polygon(points: Array, poly: Array) -> NDArray[np.bool_]:
     return ((crosses & (x < x_at)).sum(-1) % 2) == 1
 
 
-def _segments_cross(p0: Array, p1: Array, q0: Array, q1: Array) -> NDArray[np.bool_]:
-    """Whether segments p0-p1 and q0-q1 intersect (broadcasting, proper or touching)."""
-
-    def orient(a: Array, b: Array, c: Array) -> Array:
-        return np.sign(
-            (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1])
-            - (b[..., 1] - a[..., 1]) * (c[..., 0] - a[..., 0])
-        )
-
-    o1, o2 = orient(p0, p1, q0), orient(p0, p1, q1)
-    o3, o4 = orient(q0, q1, p0), orient(q0, q1, p1)
-    # collinear overlaps are caught by the vertex-inside tests of the caller
-    return (o1 * o2 <= 0) & (o3 * o4 <= 0) & ~((o1 == 0) & (o2 == 0))
-
-
 def rects_hit_polygon(rects: Array, poly: ArrayLike) -> NDArray[np.bool_]:
     """Whether each footprint in ``rects`` (T, 4, 2) intersects the simple polygon (m, 2).
 
-    The polygon may be non-convex. True if a corner lies inside the polygon, a polygon vertex
-    lies inside the rectangle, or two edges cross.
+    The polygon may be non-convex. True if a corner lies inside the polygon (even-odd rule, as
+    ``points_in_polygon``), a polygon vertex lies inside the rectangle, or two edges cross.
+    One compiled pass (``_rects_hit_polygon``): the conflict metrics call this for every
+    footprint sample and every step of their bisections.
     """
-    poly = np.asarray(poly, dtype=float)
-    hit = points_in_polygon(rects, poly).any(-1)
-    # polygon vertices inside each (convex) rectangle: all edge cross products >= 0 (CCW corners)
-    e = np.roll(rects, -1, axis=-2) - rects  # (T, 4, 2)
-    rel = poly[None, None, :, :] - rects[:, :, None, :]  # (T, 4, m, 2)
-    cross = e[:, :, None, 0] * rel[..., 1] - e[:, :, None, 1] * rel[..., 0]
-    hit |= (cross >= 0).all(1).any(-1)
-    r0, r1 = rects[:, :, None, :], np.roll(rects, -1, axis=-2)[:, :, None, :]
-    q0, q1 = poly[None, None, :, :], np.roll(poly, -1, axis=0)[None, None, :, :]
-    hit |= _segments_cross(r0, r1, q0, q1).any((-1, -2))
-    return hit
+    rects = np.ascontiguousarray(rects, dtype=float)
+    poly = np.ascontiguousarray(poly, dtype=float)
+    out = np.zeros(rects.shape[0], dtype=np.bool_)
+    _rects_hit_polygon(rects, poly, out)
+    return out
+
+
+@jit
+def _orient(ax, ay, bx, by, cx, cy):
+    """Sign of the cross product (b - a) x (c - a): +1 left turn, -1 right turn, 0 collinear."""
+    v = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    return 1.0 if v > 0.0 else (-1.0 if v < 0.0 else 0.0)
+
+
+@jit
+def _rects_hit_polygon(rects, poly, out):
+    m = poly.shape[0]
+    for i in range(rects.shape[0]):
+        r = rects[i]
+        hit = False
+        # a corner inside the polygon: even-odd rule
+        for k in range(4):
+            x, y = r[k, 0], r[k, 1]
+            inside = False
+            for j in range(m):
+                x0, y0 = poly[j, 0], poly[j, 1]
+                x1, y1 = poly[(j + 1) % m, 0], poly[(j + 1) % m, 1]
+                if (y0 > y) != (y1 > y):
+                    if x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
+                        inside = not inside
+            if inside:
+                hit = True
+                break
+        # a polygon vertex inside the (convex, counter-clockwise) rectangle
+        if not hit:
+            for j in range(m):
+                px, py = poly[j, 0], poly[j, 1]
+                all_left = True
+                for k in range(4):
+                    ex = r[(k + 1) % 4, 0] - r[k, 0]
+                    ey = r[(k + 1) % 4, 1] - r[k, 1]
+                    if not (ex * (py - r[k, 1]) - ey * (px - r[k, 0]) >= 0.0):
+                        all_left = False
+                        break
+                if all_left:
+                    hit = True
+                    break
+        # two edges cross (proper or touching; collinear overlaps are caught above)
+        if not hit:
+            for k in range(4):
+                ax, ay = r[k, 0], r[k, 1]
+                bx, by = r[(k + 1) % 4, 0], r[(k + 1) % 4, 1]
+                for j in range(m):
+                    cx, cy = poly[j, 0], poly[j, 1]
+                    dx, dy = poly[(j + 1) % m, 0], poly[(j + 1) % m, 1]
+                    o1 = _orient(ax, ay, bx, by, cx, cy)
+                    o2 = _orient(ax, ay, bx, by, dx, dy)
+                    o3 = _orient(cx, cy, dx, dy, ax, ay)
+                    o4 = _orient(cx, cy, dx, dy, bx, by)
+                    if o1 * o2 <= 0.0 and o3 * o4 <= 0.0 and not (o1 == 0.0 and o2 == 0.0):
+                        hit = True
+                        break
+                if hit:
+                    break
+        out[i] = hit
 
 
 def distance_to_polyline(points: Array, line: ArrayLike) -> Array:
