@@ -15,8 +15,10 @@ muscles, multibody and vehicle), 30 s from the ego's appearance, two cases:
   steering, 30 s like the others (simulated on after the exit); its rtf is ``rtf_tight_left``.
 
 In the same process, SUMO alone on the same traffic (network, flows, seed, step) for the same
-simulated time. Written: ``rtf`` (simulated s per wall s of the loop, the smaller case),
-``ratio_vs_sumo`` (loop wall / SUMO-alone wall), ``rtf_cpu`` (by the process's CPU time, less
+simulated time. Written: ``rtf`` (simulated s per wall s of the whole run: building it,
+SUMO's start, the loop, the metrics and writing the run folder; the smaller of ``turn`` and
+``controlled``), ``rtf_loop_only`` (per wall s of the loop alone), ``ratio_vs_sumo`` (run
+wall / SUMO-alone wall), ``rtf_cpu`` (by the process's CPU time, less
 sensitive to a shared machine's load), the loop's stage timers, and the stage table
 (``STAGES``) from a separately instrumented run: wall time of each stage's calls, per call and
 per simulated second: the body and vehicle steps between two control steps (the coupled
