@@ -8,7 +8,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from drivermodel.cognition import BoundCollapsingLinear, DecisionModel, Phenotype
+from drivermodel.cognition import (
+    BoundCollapsingLinear,
+    DecisionModel,
+    DecisionProcess,
+    GapEvidence,
+    Phenotype,
+)
 from drivermodel.cognition.fitting import FIT_PARAMETERS, fit_phenotype, load_trials
 from drivermodel.cognition.participants import subset
 from drivermodel.cognition.phenotypes import phenotype_from_dict
@@ -108,3 +114,24 @@ def test_a_new_component_registers_itself_and_duplicates_are_refused():
 
     finally:
         del REGISTRIES["noise"]["_test_noise"]
+
+
+def _trajectory(model: DecisionModel, seed: int) -> list[tuple[float, float, bool]]:
+    """A decision process stepped 3 s at 10 ms on a closing gap: (x, drift, go) per step."""
+    ddm = DecisionProcess(model, np.random.default_rng(seed))
+    ddm.reset(0.0)
+    out = []
+    for i in range(300):
+        t = 0.01 * i
+        tta = max(6.0 - t, 0.1)  # [s] the road user comes closer
+        ddm.step(t, 0.01, GapEvidence(tta, 12.0 * tta, False, "car"))
+        out.append((ddm.x, ddm.drift, ddm.go))
+    return out
+
+
+@pytest.mark.parametrize(("slot", "kind", "cls"), ALL, ids=[f"{s}.{k}" for s, k, _ in ALL])
+def test_every_registered_component_same_seed_same_run(slot, kind, cls):
+    model = dataclasses.replace(DecisionModel(), **{slot: cls()})
+    a, b = _trajectory(model, 7), _trajectory(model, 7)
+    assert a == b  # exactly: every draw comes from the seeded generator
+    assert a != _trajectory(model, 8)  # and the seed reaches it (the noise)
