@@ -79,3 +79,40 @@ def test_as_polyline_cache_follows_content() -> None:
     xy[2, 1] = 20.0
     assert as_polyline(xy) is not a
     assert as_polyline(a) is a
+
+
+def _project_many_numpy(p: Polyline, pts: np.ndarray, ends: str) -> tuple[np.ndarray, np.ndarray]:
+    """The vectorised numpy form ``project_many`` had before it was compiled (independent of
+    the kernel): every segment's clamped nearest point, the first closest one."""
+    a, ab, seg2 = p.xy[:-1], np.diff(p.xy, axis=0), p._seg2
+    rel = pts[:, None, :] - a[None, :, :]
+    u = (rel * ab).sum(-1) / seg2
+    lo, hi = np.zeros(len(a)), np.ones(len(a))
+    if ends == "extend":
+        lo[0], hi[-1] = -np.inf, np.inf
+    u = np.clip(u, lo, hi)
+    d2 = ((pts[:, None, :] - (a + u[..., None] * ab)) ** 2).sum(-1)
+    k = d2.argmin(-1)
+    i = np.arange(len(pts))
+    cross = ab[k, 0] * rel[i, k, 1] - ab[k, 1] * rel[i, k, 0]
+    dist = np.sqrt(d2[i, k])
+    return p.s[k] + u[i, k] * np.sqrt(seg2[k]), np.where(cross >= 0, dist, -dist)
+
+
+@pytest.mark.parametrize("ends", ["extend", "clamp"])
+def test_compiled_project_many_equals_the_numpy_form_to_the_bit(ends: str) -> None:
+    """Random polylines and points, with points on vertices (ties between two segments) and a
+    repeated vertex: the compiled pass gives exactly the numpy form's s and offsets."""
+    rng = np.random.default_rng(11)
+    for _ in range(200):
+        n = int(rng.integers(2, 30))
+        xy = np.cumsum(rng.normal(size=(n, 2)) * 5.0, axis=0)
+        if n > 3:
+            xy[2] = xy[1]  # a zero-length segment
+        p = Polyline(xy)
+        pts = rng.normal(size=(100, 2)) * 30.0 + xy.mean(0)
+        pts[:5] = xy[rng.integers(0, n, 5)]
+        s, off = p.project_many(pts, ends=ends)
+        s_ref, off_ref = _project_many_numpy(p, pts, ends)
+        np.testing.assert_array_equal(s, s_ref)
+        np.testing.assert_array_equal(off, off_ref)

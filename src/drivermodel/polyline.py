@@ -92,28 +92,14 @@ class Polyline:
     def project_many(
         self, points: np.ndarray, ends: Ends = "clamp"
     ) -> tuple[np.ndarray, np.ndarray]:
-        """``project`` for many points at once (vectorised): arclengths ``s`` [m] and signed
-        lateral offsets [m] of ``points`` (K, 2), with the end rule ``ends``."""
+        """``project`` for many points at once: arclengths ``s`` [m] and signed lateral offsets
+        [m] of ``points`` (K, 2), with the end rule ``ends``. One compiled pass
+        (``_project_many``; the metrics call it for every corner of every footprint sample)."""
         _check_ends(ends)
-        pts = np.asarray(points, dtype=float).reshape(-1, 2)
-        a, ab = self.xy[:-1], self._d
-        rel = pts[:, None, :] - a[None, :, :]  # (K, N-1, 2)
-        u = (rel * ab).sum(-1) / self._seg2
-        lo = np.zeros(self._n)
-        hi = np.ones(self._n)
-        if ends == "extend":
-            lo[0], hi[-1] = -np.inf, np.inf
-        u = np.clip(u, lo, hi)
-        nearest = a + u[..., None] * ab
-        d2 = ((pts[:, None, :] - nearest) ** 2).sum(-1)
-        k = d2.argmin(-1)
-        idx = np.arange(len(pts))
-        cross = ab[k, 0] * rel[idx, k, 1] - ab[k, 1] * rel[idx, k, 0]
-        dist = np.sqrt(d2[idx, k])
-        # beyond a clamped end the nearest point is the end point: the sign still follows
-        # the side of the end segment, which is what "left of the path" means there
-        offset = np.where(cross >= 0, dist, -dist)
-        s = self.s[k] + u[idx, k] * np.sqrt(self._seg2[k])
+        pts = np.ascontiguousarray(np.asarray(points, dtype=float).reshape(-1, 2))
+        s = np.empty(len(pts))
+        offset = np.empty(len(pts))
+        _project_many(self._segs, pts, ends == "extend", s, offset)
         return s, offset
 
     # ------------------------------------------------------------------ along the path
@@ -184,6 +170,41 @@ def _project(segs: np.ndarray, x: float, y: float, extend: bool) -> tuple[float,
             best, best_s, best_cross = d2, s0 + t * length, dx * py - dy * px
     lateral = math.copysign(math.sqrt(best), best_cross) if best > 0 else 0.0
     return best_s, lateral
+
+
+@jit
+def _project_many(segs, pts, extend, out_s, out_offset):
+    """``Polyline.project_many`` on ``Polyline._segs``: per point, the segment whose clamped
+    nearest point is closest (the first of equals), and there s [m] and the offset [m], signed
+    by the side (beyond a clamped end the nearest point is the end point: the sign still
+    follows the side of the end segment, which is what "left of the path" means there)."""
+    n = segs.shape[0]
+    for p in range(pts.shape[0]):
+        x, y = pts[p, 0], pts[p, 1]
+        best = math.inf
+        k = -1
+        best_u = best_rx = best_ry = 0.0
+        for i in range(n):
+            ax, ay, dx, dy, l2 = segs[i, 0], segs[i, 1], segs[i, 2], segs[i, 3], segs[i, 4]
+            rx, ry = x - ax, y - ay
+            u = (rx * dx + ry * dy) / l2
+            lo = -math.inf if (extend and i == 0) else 0.0
+            hi = math.inf if (extend and i == n - 1) else 1.0
+            if u < lo:
+                u = lo
+            elif u > hi:
+                u = hi
+            ex = x - (ax + u * dx)
+            ey = y - (ay + u * dy)
+            d2 = ex * ex + ey * ey
+            if k < 0 or d2 < best or d2 != d2:
+                best, k, best_u, best_rx, best_ry = d2, i, u, rx, ry
+                if d2 != d2:
+                    break  # a nan is the minimum, the first one (as numpy's argmin)
+        cross = segs[k, 2] * best_ry - segs[k, 3] * best_rx
+        dist = math.sqrt(best)
+        out_offset[p] = dist if cross >= 0 else -dist
+        out_s[p] = segs[k, 6] + best_u * segs[k, 5]
 
 
 @jit

@@ -87,3 +87,17 @@ def test_equal_to_the_numpy_form_where_corners_and_edges_touch() -> None:
     assert rects_hit_polygon(touching, ell).tolist() == [True]
     apart = rect_corners([4.6], [0.5], [0.0], [1.0], [1.0])
     assert rects_hit_polygon(apart, ell).tolist() == [False]
+
+
+def test_track_corners_at_one_time_equal_the_vectorised_corners_to_the_bit() -> None:
+    """``Track.corners_at(t)`` (the zone bisection's one-sample form) is ``corners([t])``."""
+    from drivermodel.metrics.tracks import Track
+
+    rng = np.random.default_rng(5)
+    t = np.sort(rng.uniform(0.0, 30.0, 300))
+    track = Track(
+        "foe", t, rng.normal(size=300) * 50, rng.normal(size=300) * 50,
+        np.unwrap(rng.uniform(-np.pi, np.pi, 300)), rng.uniform(0, 15, 300), 4.6, 1.9,
+    )  # fmt: skip
+    for q in [*rng.uniform(-1.0, 31.0, 500), *t[:20]]:
+        np.testing.assert_array_equal(track.corners_at(float(q)), track.corners(np.array([q])))

@@ -56,7 +56,7 @@ def occupancy(track: Track, polygon: Array, tol: float) -> list[tuple[float, flo
         return []
 
     def hit(t: float) -> bool:
-        return bool(rects_hit_polygon(track.corners(np.array([t])), polygon)[0])
+        return bool(rects_hit_polygon(track.corners_at(t), polygon)[0])
 
     t = track.t
     edges = np.diff(inside.astype(int))

@@ -17,6 +17,7 @@ Array = NDArray[np.float64]
 
 #: corner order of a footprint: front-left, rear-left, rear-right, front-right (counter-clockwise)
 _CORNER_SIGNS = np.array([[0.5, 0.5], [-0.5, 0.5], [-0.5, -0.5], [0.5, -0.5]])
+CORNER_SIGNS_TUPLES = tuple((float(a), float(b)) for a, b in _CORNER_SIGNS)  # the same, as floats
 
 
 def rect_corners(

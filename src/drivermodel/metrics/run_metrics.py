@@ -63,7 +63,18 @@ def foe_conflicts(
 ) -> tuple[Track, dict[str, list[tuple[float, float]]], list[FoeConflict]]:
     """The ego track, its occupancy of each conflict zone, and the conflict measures per foe."""
     p = params or MetricParams()
-    timeseries = clean_timeseries(timeseries)
+    return _foe_conflicts(clean_timeseries(timeseries), foes, geometry, ego_length, ego_width, p)
+
+
+def _foe_conflicts(
+    timeseries: pd.DataFrame,
+    foes: pd.DataFrame,
+    geometry: dict,
+    ego_length: float,
+    ego_width: float,
+    p: MetricParams,
+) -> tuple[Track, dict[str, list[tuple[float, float]]], list[FoeConflict]]:
+    """``foe_conflicts`` of a time series already cleaned (``clean_timeseries``)."""
     ego = ego_track(timeseries, ego_length, ego_width)
     zones = _zones(geometry)
     ego_occ = {z: occupancy(ego, poly, p.bisect_tol) for z, poly in zones.items()}
@@ -112,7 +123,7 @@ def compute_run_metrics(
     ts = clean_timeseries(timeseries)
     out: dict[str, float | bool | int] = {}
     out |= decision_metrics(ts, foes, geometry, p)
-    ego, ego_occ, conflicts = foe_conflicts(ts, foes, geometry, ego_length, ego_width, p)
+    ego, ego_occ, conflicts = _foe_conflicts(ts, foes, geometry, ego_length, ego_width, p)
 
     zones = list(ego_occ)
     for z in zones:

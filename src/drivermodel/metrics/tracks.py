@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from drivermodel.metrics.footprint import Array, rect_corners
+from drivermodel.metrics.footprint import CORNER_SIGNS_TUPLES, Array, rect_corners
 
 
 @dataclass(frozen=True)
@@ -40,6 +40,24 @@ class Track:
         else:
             cx, cy, psi, _ = self.pose(t)
         return rect_corners(cx, cy, psi, self.length, self.width)
+
+    def corners_at(self, t: float) -> Array:
+        """``corners(np.array([t]))`` (1, 4, 2) at one time [s], without the broadcasting:
+        the same interpolation and the same float operations in the same order as
+        ``rect_corners``, so the same corners to the bit (a zone entry's bisection calls it
+        ~30 times per entry)."""
+        tt = np.array([t])
+        cx = float(np.interp(tt, self.t, self.cx)[0])
+        cy = float(np.interp(tt, self.t, self.cy)[0])
+        psi = np.interp(tt, self.t, self.psi)
+        c, s = float(np.cos(psi)[0]), float(np.sin(psi)[0])
+        out = np.empty((1, 4, 2))
+        for k, (sx, sy) in enumerate(CORNER_SIGNS_TUPLES):
+            lx = sx * self.length  # [m] along the heading
+            ly = sy * self.width  # [m] to the left
+            out[0, k, 0] = cx + c * lx - s * ly
+            out[0, k, 1] = cy + s * lx + c * ly
+        return out
 
 
 def ego_track(ts: pd.DataFrame, length: float, width: float) -> Track:
