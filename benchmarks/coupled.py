@@ -31,6 +31,9 @@ the rest (Python glue: the loop, the driver's own code, recording). The instrume
 ~0.3 us per wrapped call; its totals are not the rtf. ``DRIVERMODEL_BENCH_SRC=<other>/src``
 measures another source tree (e.g. an older checkout) with this same benchmark, so that two
 versions can be compared side by side, run after run.
+``python_loop_s``: the best of 5 timings of a fixed pure-Python loop in the same process, the
+machine's speed at the time (rtf figures of two machines, or two moments of a shared one,
+compare only at similar values).
 ``variants``: the controlled case at cheaper rates (the arm's QP at 20 ms; also the body at
 2 ms), with what each changes in one fixed-seed turn's swing width and time at max intensity.
 """
@@ -40,6 +43,7 @@ from __future__ import annotations
 import argparse
 import cProfile
 import json
+import math
 import os
 import pstats
 import sys
@@ -196,6 +200,23 @@ def _print_stages(rows: dict) -> None:
         print(f"{indent}{k:<{44 - len(indent)}} {calls} {r['ms_per_sim_s']:7.2f}{where}")
 
 
+def _python_loop_s() -> float:
+    """[s] Best of 5 of a fixed pure-Python loop: how fast this machine runs Python now.
+
+    The machines this runs on differ (this benchmark's turn gave rtf ~60 on one 2-core machine
+    on 2026-12-19 and 18-36 on another on 2026-12-23, where this loop took 0.16 s), and a
+    shared one's speed varies from minute to minute, so an rtf is only comparable to another
+    one measured with a similar figure here."""
+    best = math.inf
+    for _ in range(5):
+        t0 = time.perf_counter()
+        s = 0
+        for i in range(1_000_000):
+            s += i * i
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", type=Path, default=None)
@@ -207,6 +228,11 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
 
     out: dict = {"duration_s": DURATION, "load_average_1min": os.getloadavg()[0]}
+    out["python_loop_s"] = _python_loop_s()
+    print(
+        f"machine: a fixed pure-Python loop (10^6 iterations) in {out['python_loop_s']:.3f} s, "
+        "best of 5 (compare rtf between machines or moments by it)"
+    )
     _run({**BASE, "run.duration": 2.0})  # warm-up: imports, compiled-kernel cache, network
     scenario = load_scenario(SCENARIO, BASE)
     with tempfile.TemporaryDirectory() as tmp:
