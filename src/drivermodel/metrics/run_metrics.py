@@ -60,21 +60,16 @@ def foe_conflicts(
     ego_length: float,
     ego_width: float,
     params: MetricParams | None = None,
+    *,
+    cleaned: bool = False,
 ) -> tuple[Track, dict[str, list[tuple[float, float]]], list[FoeConflict]]:
-    """The ego track, its occupancy of each conflict zone, and the conflict measures per foe."""
+    """The ego track, its occupancy of each conflict zone, and the conflict measures per foe.
+
+    ``cleaned``: ``timeseries`` is already ``clean_timeseries``'s output (not cleaned again).
+    """
     p = params or MetricParams()
-    return _foe_conflicts(clean_timeseries(timeseries), foes, geometry, ego_length, ego_width, p)
-
-
-def _foe_conflicts(
-    timeseries: pd.DataFrame,
-    foes: pd.DataFrame,
-    geometry: dict,
-    ego_length: float,
-    ego_width: float,
-    p: MetricParams,
-) -> tuple[Track, dict[str, list[tuple[float, float]]], list[FoeConflict]]:
-    """``foe_conflicts`` of a time series already cleaned (``clean_timeseries``)."""
+    if not cleaned:
+        timeseries = clean_timeseries(timeseries)
     ego = ego_track(timeseries, ego_length, ego_width)
     zones = _zones(geometry)
     ego_occ = {z: occupancy(ego, poly, p.bisect_tol) for z, poly in zones.items()}
@@ -123,7 +118,9 @@ def compute_run_metrics(
     ts = clean_timeseries(timeseries)
     out: dict[str, float | bool | int] = {}
     out |= decision_metrics(ts, foes, geometry, p)
-    ego, ego_occ, conflicts = _foe_conflicts(ts, foes, geometry, ego_length, ego_width, p)
+    ego, ego_occ, conflicts = foe_conflicts(
+        ts, foes, geometry, ego_length, ego_width, p, cleaned=True
+    )
 
     zones = list(ego_occ)
     for z in zones:

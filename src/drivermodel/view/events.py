@@ -49,7 +49,8 @@ def conflict_events(
     minimum TTC, at the time of that minimum, midway between the two; a collision at its time.
     Only PETs up to ``pet_max`` and TTCs up to ``ttc_max`` [s] are events (a zone used again
     a minute later is no conflict). ``severe`` marks PET < ``MetricParams.pet_critical`` and
-    collisions.
+    collisions. ``ts`` is the cleaned time series (``clean_timeseries``, as ``view.data`` reads
+    it).
     """
     from drivermodel.metrics.conflict import occupancy
     from drivermodel.metrics.params import MetricParams
@@ -58,7 +59,7 @@ def conflict_events(
 
     p = MetricParams()
     length, width = float(summary["ego_length"]), float(summary["ego_width"])
-    ego, ego_occ, conflicts = foe_conflicts(ts, foes, geometry, length, width, p)
+    ego, ego_occ, conflicts = foe_conflicts(ts, foes, geometry, length, width, p, cleaned=True)
     zones = {str(z["id"]): np.asarray(z["polygon"], float) for z in geometry["conflict_zones"]}
     tracks = {t.id: t for t in foe_tracks(foes)}
     events: list[dict[str, Any]] = []
