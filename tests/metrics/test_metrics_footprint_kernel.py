@@ -8,7 +8,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from drivermodel.metrics.footprint import rect_corners, rects_hit_polygon
+from drivermodel.metrics.footprint import (
+    convex_overlap,
+    extrapolated_overlap,
+    rect_corners,
+    rects_hit_polygon,
+)
 
 
 def _points_in_polygon(points, poly):
@@ -101,3 +106,57 @@ def test_track_corners_at_one_time_equal_the_vectorised_corners_to_the_bit() -> 
     )  # fmt: skip
     for q in [*rng.uniform(-1.0, 31.0, 500), *t[:20]]:
         np.testing.assert_array_equal(track.corners_at(float(q)), track.corners(np.array([q])))
+
+
+def _extrapolated_reference(i, tau, a_pose, a_size, b_pose, b_size):
+    """The TTC search's overlap test as the metrics computed it before the kernel: the two
+    ``rect_corners`` at the extrapolated centres, then numpy's ``convex_overlap``."""
+    ii = i[:, None]
+    rects = []
+    for (cx, cy, c, s, vx, vy), (length, width) in ((a_pose, a_size), (b_pose, b_size)):
+        psi = np.arctan2(s, c)[ii]
+        rects.append(rect_corners(cx[ii] + vx[ii] * tau, cy[ii] + vy[ii] * tau, psi, length, width))
+    return convex_overlap(*rects)
+
+
+def _poses(rng: np.random.Generator, n: int, spread: float) -> tuple[np.ndarray, ...]:
+    psi = rng.uniform(-np.pi, np.pi, n)
+    v = rng.uniform(0.0, 15.0, n)
+    return (
+        rng.uniform(-spread, spread, n), rng.uniform(-spread, spread, n),
+        np.cos(psi), np.sin(psi), v * np.cos(psi), v * np.sin(psi),
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_extrapolated_overlap_equals_the_numpy_form(seed: int) -> None:
+    """Every (sample, tau) of random encounters, with the cos and sin of the headings recovered
+    through arctan2 so that both forms build the same corners from the same headings."""
+    rng = np.random.default_rng(seed)
+    n = 400
+    a, b = _poses(rng, n, 6.0), _poses(rng, n, 6.0)
+    # the reference gets psi back through arctan2; hand both forms the cos/sin of that psi
+    a = (a[0], a[1], np.cos(np.arctan2(a[3], a[2])), np.sin(np.arctan2(a[3], a[2])), *a[4:])
+    b = (b[0], b[1], np.cos(np.arctan2(b[3], b[2])), np.sin(np.arctan2(b[3], b[2])), *b[4:])
+    i = rng.integers(0, n, 150)
+    tau = np.sort(rng.uniform(0.0, 6.0, (150, 25)), axis=1)
+    got = extrapolated_overlap(i, tau, a, (4.5, 1.8), b, (5.0, 2.0))
+    want = _extrapolated_reference(i, tau, a, (4.5, 1.8), b, (5.0, 2.0))
+    assert got.shape == want.shape == (150, 25)
+    assert np.array_equal(got, want)
+    assert 0.02 < got.mean() < 0.98  # the draw has both overlaps and misses
+
+
+def test_extrapolated_overlap_touching_and_not_a_number() -> None:
+    """Touching footprints overlap (as in ``convex_overlap``); a NaN pose separates nothing,
+    as numpy's max and min of a NaN projection compare false."""
+    one, zero = np.ones(1), np.zeros(1)
+    a = (zero, zero, one, zero, zero, zero)  # 1 x 1 square at the origin, standing
+    for x, expect in ((1.0, True), (1.0 + 1e-9, False)):
+        b = (np.array([x]), zero, one, zero, zero, zero)
+        args = (np.array([0]), np.zeros((1, 1)), a, (1.0, 1.0), b, (1.0, 1.0))
+        assert extrapolated_overlap(*args)[0, 0] == expect
+        assert _extrapolated_reference(*args)[0, 0] == expect
+    b = (np.array([np.nan]), zero, one, zero, zero, zero)
+    args = (np.array([0]), np.zeros((1, 1)), a, (1.0, 1.0), b, (1.0, 1.0))
+    assert extrapolated_overlap(*args)[0, 0] == _extrapolated_reference(*args)[0, 0]

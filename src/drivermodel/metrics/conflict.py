@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drivermodel.metrics.footprint import Array, convex_overlap, rect_corners, rects_hit_polygon
+from drivermodel.metrics.footprint import Array, extrapolated_overlap, rects_hit_polygon
 from drivermodel.metrics.params import MetricParams
 from drivermodel.metrics.tracks import Track
 
@@ -114,19 +114,17 @@ def _ttc_series(
     """
     ex, ey, epsi, ev = ego.pose(t)
     fx, fy, fpsi, fv = foe.pose(t)
-    evx, evy = ev * np.cos(epsi), ev * np.sin(epsi)
-    fvx, fvy = fv * np.cos(fpsi), fv * np.sin(fpsi)
+    ec, es, fc, fs = np.cos(epsi), np.sin(epsi), np.cos(fpsi), np.sin(fpsi)
+    evx, evy = ev * ec, ev * es
+    fvx, fvy = fv * fc, fv * fs
+
+    ego_pose = (ex, ey, ec, es, evx, evy)
+    foe_pose = (fx, fy, fc, fs, fvx, fvy)
+    ego_size, foe_size = (ego.length, ego.width), (foe.length, foe.width)
 
     def overlap(i: Array, tau: Array) -> Array:
         """Overlap of the footprints extrapolated from samples i (m,) by tau (m, k)."""
-        ii = i[:, None]
-        a = rect_corners(
-            ex[ii] + evx[ii] * tau, ey[ii] + evy[ii] * tau, epsi[ii], ego.length, ego.width
-        )
-        b = rect_corners(
-            fx[ii] + fvx[ii] * tau, fy[ii] + fvy[ii] * tau, fpsi[ii], foe.length, foe.width
-        )
-        return convex_overlap(a, b)
+        return extrapolated_overlap(i, tau, ego_pose, ego_size, foe_pose, foe_size)
 
     current = overlap(np.arange(len(t)), np.zeros((len(t), 1)))[:, 0]
     ttc = np.where(current, 0.0, np.inf)
@@ -165,7 +163,7 @@ def _ttc_series(
             hi, lo = np.where(ov, mid, hi), np.where(ov, lo, mid)
         ttc[i] = hi
     # DRAC: the foe's speed along its heading, less the ego's velocity component along it
-    closing = fv - (evx * np.cos(fpsi) + evy * np.sin(fpsi))
+    closing = fv - (evx * fc + evy * fs)
     with np.errstate(divide="ignore", invalid="ignore"):
         drac = np.where(np.isfinite(ttc) & (ttc > 0), np.maximum(closing, 0.0) / (2.0 * ttc), 0.0)
     return ttc, drac, current

@@ -16,8 +16,8 @@ from drivermodel.polyline import Polyline
 Array = NDArray[np.float64]
 
 #: corner order of a footprint: front-left, rear-left, rear-right, front-right (counter-clockwise)
-_CORNER_SIGNS = np.array([[0.5, 0.5], [-0.5, 0.5], [-0.5, -0.5], [0.5, -0.5]])
-CORNER_SIGNS_TUPLES = tuple((float(a), float(b)) for a, b in _CORNER_SIGNS)  # the same, as floats
+CORNER_SIGNS = np.array([[0.5, 0.5], [-0.5, 0.5], [-0.5, -0.5], [0.5, -0.5]])
+CORNER_SIGNS_TUPLES = tuple((float(a), float(b)) for a, b in CORNER_SIGNS)  # the same, as floats
 
 
 def rect_corners(
@@ -31,8 +31,8 @@ def rect_corners(
         *(np.asarray(a, dtype=float) for a in (cx, cy, psi, length, width))
     )
     c, s = np.cos(psi)[..., None], np.sin(psi)[..., None]
-    lx = _CORNER_SIGNS[:, 0] * length[..., None]  # [m] along the heading
-    ly = _CORNER_SIGNS[:, 1] * width[..., None]  # [m] to the left
+    lx = CORNER_SIGNS[:, 0] * length[..., None]  # [m] along the heading
+    ly = CORNER_SIGNS[:, 1] * width[..., None]  # [m] to the left
     x = cx[..., None] + c * lx - s * ly
     y = cy[..., None] + s * lx + c * ly
     return np.stack([x, y], axis=-1)
@@ -52,6 +52,78 @@ def convex_overlap(a: Array, b: Array) -> NDArray[np.bool_]:
         separated = (pa.max(-1) < pb.min(-1)) | (pb.max(-1) < pa.min(-1))  # (..., k)
         out &= ~separated.any(-1)
     return out
+
+
+def extrapolated_overlap(
+    i: NDArray[np.int64],
+    tau: Array,
+    a_pose: tuple[Array, ...],
+    a_size: tuple[float, float],
+    b_pose: tuple[Array, ...],
+    b_size: tuple[float, float],
+) -> NDArray[np.bool_]:
+    """Whether two footprints overlap once extrapolated from samples ``i`` (m,) by ``tau``
+    (m, k) [s] at constant velocity: (m, k).
+
+    A pose is (cx, cy, cos psi, sin psi, vx, vy) per sample [m, m, -, -, m/s, m/s], a size
+    (length, width) [m]. The same as ``convex_overlap`` of the two ``rect_corners`` at the
+    extrapolated centres (the TTC search's test), with the same float operations in the same
+    order, in one compiled pass without the (m, k, 4, 2) temporaries (``_extrapolated_overlap``;
+    ``tests/metrics/test_metrics_footprint_kernel.py`` checks it against that form).
+    """
+    i = np.ascontiguousarray(i, dtype=np.int64)
+    tau = np.ascontiguousarray(tau, dtype=float)
+    out = np.empty(tau.shape, dtype=np.bool_)
+    poses = np.ascontiguousarray(np.stack([*a_pose, *b_pose]), dtype=float)  # (12, T)
+    sizes = np.array([*a_size, *b_size], dtype=float)
+    _extrapolated_overlap(i, tau, poses, sizes, np.empty((2, 4, 2)), out)
+    return out
+
+
+@jit
+def _separated_on_normals(p, a, b):
+    """Whether an edge normal of polygon p (4, 2) separates the 4-gons a and b (SAT)."""
+    for k in range(4):
+        nx = -(p[(k + 1) % 4, 1] - p[k, 1])
+        ny = p[(k + 1) % 4, 0] - p[k, 0]
+        a_min = a_max = nx * a[0, 0] + ny * a[0, 1]
+        b_min = b_max = nx * b[0, 0] + ny * b[0, 1]
+        nan = a_min != a_min or b_min != b_min
+        for n in range(1, 4):
+            pa = nx * a[n, 0] + ny * a[n, 1]
+            pb = nx * b[n, 0] + ny * b[n, 1]
+            nan = nan or pa != pa or pb != pb
+            a_min = min(a_min, pa)
+            a_max = max(a_max, pa)
+            b_min = min(b_min, pb)
+            b_max = max(b_max, pb)
+        # a NaN projection separates nothing (numpy's max and min of it are NaN)
+        if not nan and (a_max < b_min or b_max < a_min):
+            return True
+    return False
+
+
+@jit
+def _extrapolated_overlap(i, tau, poses, sizes, corners, out):
+    for r in range(i.shape[0]):
+        n = i[r]
+        for k in range(tau.shape[1]):
+            t = tau[r, k]
+            for f in range(2):  # the two footprints, as rect_corners builds them
+                cx = poses[6 * f, n] + poses[6 * f + 4, n] * t
+                cy = poses[6 * f + 1, n] + poses[6 * f + 5, n] * t
+                c = poses[6 * f + 2, n]
+                s = poses[6 * f + 3, n]
+                length = sizes[2 * f]
+                width = sizes[2 * f + 1]
+                for j in range(4):
+                    lx = CORNER_SIGNS[j, 0] * length  # [m] along the heading
+                    ly = CORNER_SIGNS[j, 1] * width  # [m] to the left
+                    corners[f, j, 0] = cx + c * lx - s * ly
+                    corners[f, j, 1] = cy + s * lx + c * ly
+            a = corners[0]
+            b = corners[1]
+            out[r, k] = not (_separated_on_normals(a, a, b) or _separated_on_normals(b, a, b))
 
 
 def points_in_polygon(points: Array, poly: Array) -> NDArray[np.bool_]:
