@@ -52,6 +52,56 @@ def test_every_help_is_plain_text():
     assert "RUN_DIR/view.html" in helps["view"]
 
 
+def test_fit_help_lists_the_decision_models_fittable_parameters():
+    """``--free``'s help is completed when shown (``LazyHelpParser``): the names the decision
+    model declares, and the per-participant default."""
+    from drivermodel.cognition.fitting import FIT_PARAMETERS, PARTICIPANT_FREE
+
+    text = " ".join(_helps()["fit"].split())
+    assert f"(the published model's: {list(FIT_PARAMETERS)})" in text
+    assert f"{','.join(PARTICIPANT_FREE)} per participant" in text
+
+
+#: what the simulator imports; the help and a refused input wait for none of it
+SIMULATOR_MODULES = ("pinocchio", "libsumo", "piqp", "dask", "distributed", "pandas", "matplotlib")
+_IMPORTED = (
+    "import sys\n"
+    "from drivermodel.cli import main\n"
+    "try:\n"
+    "    code = main(sys.argv[1:])\n"
+    "except SystemExit as e:\n"
+    "    code = e.code\n"
+    "print(code, *sorted(m for m in sys.modules if '.' not in m), file=sys.stderr)\n"
+)
+
+
+@pytest.mark.parametrize(
+    "args,code,none_of",
+    [
+        (["--help"], 0, (*SIMULATOR_MODULES, "numba", "scipy", "pydantic")),
+        # the decision model reads its trials with pandas; the body and the traffic stay out
+        (["fit", "--help"], 0, ("pinocchio", "libsumo", "piqp", "dask", "matplotlib")),
+        (["run", "BAD"], 2, SIMULATOR_MODULES),
+        (["batch", "BAD"], 2, SIMULATOR_MODULES),
+    ],
+)
+def test_help_and_a_refused_file_do_not_import_the_simulator(tmp_path, args, code, none_of):
+    """The help comes in a fraction of a second and a bad file is refused in about one (they
+    took 2-3 s, importing the whole simulator first): the modules each one loaded."""
+    bad = tmp_path / "bad.toml"
+    bad.write_text("x = 1\n")
+    argv = [str(bad) if a == "BAD" else a for a in args]
+    p = subprocess.run(
+        [sys.executable, "-c", _IMPORTED, *argv],
+        env=cli_env(), capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    last = p.stderr.strip().splitlines()[-1].split()
+    assert int(last[0]) == code, p.stderr
+    loaded = set(last[1:])
+    assert "drivermodel" in loaded
+    assert not loaded & set(none_of), sorted(loaded & set(none_of))
+
+
 def test_plain_text_drops_rst_markup_only():
     assert plain_text("``a b``: see :mod:`x.y` and `z`, 2 * 3") == "a b: see x.y and z, 2 * 3"
     assert plain_text(None) is None

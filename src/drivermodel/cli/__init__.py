@@ -11,6 +11,8 @@ import argparse
 import importlib
 import re
 import sys
+from collections.abc import Callable
+from typing import Any
 
 from drivermodel.errors import InputError
 
@@ -18,12 +20,28 @@ from drivermodel.errors import InputError
 SUBCOMMANDS = ("warmup", "run", "plot", "view", "fit", "batch", "report")
 
 
+class LazyHelpParser(argparse.ArgumentParser):
+    """A subcommand's parser whose help may name what only a heavy import knows: the callables
+    in ``help_hooks`` (each given the parser) complete it once, just before it is shown. So
+    ``drivermodel fit --help`` lists the fittable parameters, and no other command line waits
+    seconds for the decision model's import to build it."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.help_hooks: list[Callable[[argparse.ArgumentParser], None]] = []
+
+    def format_help(self) -> str:
+        while self.help_hooks:
+            self.help_hooks.pop(0)(self)
+        return super().format_help()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="drivermodel",
         description="Traffic-integrated driver behaviour simulator (SUMO + DDM + muscle arm).",
     )
-    sub = parser.add_subparsers(dest="command", required=True)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=LazyHelpParser)
     for name in SUBCOMMANDS:
         importlib.import_module(f"drivermodel.cli.{name}").add_parser(sub)
     # the subcommands' descriptions are their module docstrings (reStructuredText for the

@@ -33,12 +33,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from drivermodel.batch import load_batch, run_batch
+    from drivermodel.batch.spec import load_batch
     from drivermodel.errors import InputError
 
     if args.workers is not None and args.workers < 1:
         raise InputError(None, "--workers", args.workers, "an integer >= 1")
     batch = load_batch(args.batch, allow_large=args.allow_large)
+    from drivermodel.batch.execute import run_batch  # Dask and the simulator: after the checks
+
     out = args.out if args.out is not None else Path("results") / batch.name
     res = run_batch(
         batch,

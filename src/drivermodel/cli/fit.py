@@ -15,14 +15,34 @@ import argparse
 import time
 from pathlib import Path
 
-import numpy as np
-
 from drivermodel.errors import InputError
+
+#: ``--free``'s help; the names come from the decision model (``_free_help``)
+FREE_HELP = (
+    "comma-separated parameters to fit, of those the --base phenotype's components declare "
+    "fittable (the published model's: {fittable}); default: all of those for the group, "
+    "{per_participant} per participant (the parameterisation that passes the "
+    "leave-one-participant-out check)"
+)
+
+
+def _free_help(parser: argparse.ArgumentParser) -> None:
+    """``--free``'s help with the fittable parameters' names, which only the decision model
+    knows: importing it takes seconds, so the help is completed when it is shown
+    (``cli.LazyHelpParser``), not whenever any command line is parsed."""
+    from drivermodel.cli import plain_text
+    from drivermodel.cognition.fitting import FIT_PARAMETERS, PARTICIPANT_FREE
+
+    for action in parser._actions:
+        if action.dest == "free":
+            action.help = plain_text(
+                FREE_HELP.format(
+                    fittable=list(FIT_PARAMETERS), per_participant=",".join(PARTICIPANT_FREE)
+                )
+            )
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> None:
-    from drivermodel.cognition.fitting import FIT_PARAMETERS, PARTICIPANT_FREE
-
     p = subparsers.add_parser(
         "fit",
         help="fit decision-model parameters to gap-acceptance trials, write a phenotype TOML",
@@ -58,10 +78,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--free",
         default=None,
-        help="comma-separated parameters to fit, of those the --base phenotype's components "
-        f"declare fittable (the published model's: {list(FIT_PARAMETERS)}); default: all of "
-        f"those for the group, {','.join(PARTICIPANT_FREE)} per participant (the "
-        "parameterisation that passes the leave-one-participant-out check)",
+        help="comma-separated parameters to fit",
     )
     p.add_argument(
         "--loss",
@@ -83,6 +100,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
+    hooks = getattr(p, "help_hooks", None)
+    if hooks is None:  # a plain ArgumentParser: complete the help now
+        _free_help(p)
+    else:
+        hooks.append(_free_help)
 
 
 class _Bar:
@@ -127,6 +149,8 @@ def _default_out(data: Path, folder: bool) -> Path:
 
 
 def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from drivermodel.cognition.fitting import (
         PARTICIPANT_FREE,
         fit_phenotype,

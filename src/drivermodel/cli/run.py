@@ -53,7 +53,6 @@ def _gap_text(s: dict) -> str:
 
 def main(args: argparse.Namespace) -> int:
     from drivermodel.scenario import load_scenario
-    from drivermodel.sim import run_scenario
 
     overrides = {"run.seed": args.seed} if args.seed is not None else None
     path = args.scenario
@@ -64,6 +63,8 @@ def main(args: argparse.Namespace) -> int:
     from drivermodel.io import writable_folder
 
     writable_folder(args.out)  # a one-line error for an odd --out, before the run
+    from drivermodel.sim import run_scenario  # the simulator's imports: after the checks
+
     result = run_scenario(scenario, args.out)
     s = result.summary
     print(f"run {s['run_id']}: {result.status} ({result.message})")
