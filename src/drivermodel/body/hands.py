@@ -40,10 +40,11 @@ class Hands:
         """
         xy = self._hand_xy
         hand_positions(self.q, self._geo, xy)
+        wheel = float(self.q[0])
         out = np.zeros(self.n_arms)
-        for k, pos in enumerate(xy):
-            ref = self.regrip.hands[k].psi + self.q[0]
-            a = math.atan2(pos[1], pos[0])
+        for k, (x, y) in enumerate(xy.tolist()):  # plain floats: the same values, faster
+            ref = self.regrip.hands[k].psi + wheel
+            a = math.atan2(y, x)
             out[k] = a + 2 * math.pi * round((ref - a) / (2 * math.pi))
         return out
 

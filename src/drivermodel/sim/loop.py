@@ -21,7 +21,7 @@ from drivermodel.sim.recorder import LongRecorder, Recorder
 if TYPE_CHECKING:  # the loop needs only their interfaces, not their imports at run time
     from drivermodel.drivers.base import Driver
     from drivermodel.polyline import Polyline
-    from drivermodel.traffic.perception import CollisionRecord, FoeState, PerceptionSnapshot
+    from drivermodel.traffic.perception import CollisionRecord, PerceptionSnapshot
     from drivermodel.vehicle.vehicle import Vehicle
 
 
@@ -33,7 +33,10 @@ class Traffic(Protocol):
 
     def perceive(self) -> PerceptionSnapshot: ...
 
-    def foes(self) -> Sequence[FoeState]: ...
+    def foe_rows(self) -> Sequence[tuple[str, float, float, float, float, float, float, float]]:
+        """The road users in range but the ego, as tuples in ``FoeState``'s field order (the
+        foes' recorder's rows)."""
+        ...
 
     def move_ego(self, x_front: float, y_front: float, heading: float, speed: float) -> None: ...
 
@@ -176,12 +179,7 @@ def simulate(
         if not settings.record_every_control_step and not handed_back:
             record(t, snap)
         if foes is not None:
-            foes.extend(
-                [
-                    (t, f.id, f.x, f.y, f.heading, f.speed, f.accel, f.length, f.width)
-                    for f in traffic.foes()
-                ]
-            )
+            foes.extend([(t, *row) for row in traffic.foe_rows()])
         timers["record"] += clock() - a
         if ego_collision is not None or t >= t_end - 1e-9:
             break

@@ -275,21 +275,27 @@ class TrafficSession:
         )
 
     def foes(self) -> list[FoeState]:
-        """Every SUMO vehicle within the perception range except the ego.
+        """Every SUMO vehicle within the perception range except the ego (``foe_rows``)."""
+        return [FoeState(*row) for row in self.foe_rows()]
+
+    def foe_rows(self) -> list[tuple[str, float, float, float, float, float, float, float]]:
+        """``foes`` as plain tuples in ``FoeState``'s field order (id, x [m], y [m], heading
+        [rad], speed [m/s], accel [m/s^2], length [m], width [m]), for the foes' recorder.
 
         Computed from the lane geometry as SUMO does: the front bumper on the movement path,
         the heading along the chord from the rear (one length back along the path) to the front,
         the centre half a length behind the front along that heading.
         """
         out = []
+        known, on_path, paths = self._foes.known, self._foes.on_path, self.site.paths
         for vid in sorted(self._results):
             if vid == EGO_ID:
                 continue
-            info = self._foes.known[vid]
-            state = self._foes.on_path.get(vid)
+            info = known[vid]
+            state = on_path.get(vid)
             if state is not None:
                 movement, s, length, speed, accel = state
-                path = self.site.paths[movement]
+                path = paths[movement]
                 fx, fy = path.point_at(s, ends="clamp")
                 rx, ry = path.point_at(s - length, ends="clamp")
                 heading = math.atan2(fy - ry, fx - rx)  # front-to-back chord, as SUMO's angle
@@ -302,7 +308,7 @@ class TrafficSession:
                 fx, fy = ls.vehicle.getPosition(vid)
                 x = fx - 0.5 * length * math.cos(heading)
                 y = fy - 0.5 * length * math.sin(heading)
-            out.append(FoeState(vid, float(x), float(y), heading, speed, accel, length, info.width))
+            out.append((vid, float(x), float(y), heading, speed, accel, length, info.width))
         return out
 
     def foe_path_states(self) -> dict[str, FoePathState]:
