@@ -162,7 +162,7 @@ def stages(n: int, two_hands: bool = False) -> dict:
         b.q[:], b.v[:], b.bank.state[:] = q, v, st
 
     res = {
-        "muscles_kernel": _median_us(lambda: muscle_torques(*args[:11]), n),
+        "muscles_kernel": _median_us(lambda: muscle_torques(*args[:12]), n),
         "constrained_dynamics_compiled": _median_us(
             lambda: constrained_acceleration(
                 b.q,
@@ -172,7 +172,7 @@ def stages(n: int, two_hands: bool = False) -> dict:
                 b._con,
                 p.wheel_radius,
                 p.wheel_inertia,
-                *args[13:15],
+                *args[14:16],
                 acc,
             ),
             n,

@@ -24,8 +24,8 @@ from drivermodel.body.muscles import (
     MuscleBank,
     muscle_arrays,
 )
-from drivermodel.body.params import CONTROL_LAWS, BodyParams, check_body_params
-from drivermodel.body.paths import MusclePaths
+from drivermodel.body.params import CONTROL_LAWS, MUSCLE_PATHS, BodyParams, check_body_params
+from drivermodel.body.paths import N_TH, MusclePaths, path_table
 from drivermodel.body.planar import N_CON, N_WORK, SOLVE_SCRATCH, arm_geometry
 from drivermodel.body.qp import ActivationQP
 from drivermodel.body.regrip import RegripParams, RegripPlanner
@@ -37,6 +37,7 @@ from drivermodel.body.step import (
     FC_K_A,
     FC_RADIUS,
     FC_STIFFNESS,
+    FC_TABLE,
     FC_TAU_ACT,
     FC_TAU_DEACT,
     IC_ACTIVATION,
@@ -44,6 +45,7 @@ from drivermodel.body.step import (
     IC_N_POINTS,
     IC_N_SEGMENTS,
     IC_N_WRAPS,
+    IC_PATHS,
     IC_TENDON,
     N_FC,
     N_IC,
@@ -95,6 +97,11 @@ class Body(Hands):
             p.wheel_stiffness,
         )
         fc[FC_RADIUS], fc[FC_INERTIA] = p.wheel_radius, p.wheel_inertia
+        ic[IC_PATHS] = MUSCLE_PATHS[p.muscle_paths]
+        if p.muscle_paths == "table":
+            table, fc[FC_TABLE : FC_TABLE + N_TH] = path_table(self.paths, p.path_table_step)
+        else:  # the kernel's argument (the same types), never read
+            table = (np.zeros((2, 2, n_m, 4)), np.zeros((1, 1), np.uint8))
         self._fc = fc
         self._geo = arm_geometry(p, self.n_arms)  # planar: the model's dynamics, compiled
         self._con = np.zeros((self.n_arms, N_CON))  # planar: the grips, set by ``Hands``
@@ -131,7 +138,7 @@ class Body(Hands):
         # the step kernel's arguments, bound once (all of them are updated in place)
         self._step_args = (
             ic, fc, self.q, self.v, self.a_tilde, st, self.paths.dl_dq, self.tau,
-            *self.paths.kernel_blocks(), self.bank.params, self._geo, self._con,
+            *self.paths.kernel_blocks(), self.bank.params, table, self._geo, self._con,
             np.zeros((self.n_arms, N_WORK)), np.zeros(SOLVE_SCRATCH), self.acc,
         )  # fmt: skip
         self._kernel_args = (self._ring_q, self._ring_v, self._ring_i, *self._step_args)

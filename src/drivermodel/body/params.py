@@ -23,6 +23,7 @@ ACTIVATION_MODELS = {"paper": 0, "thelen": 1, "zajac": 2}  # muscle_curves.activ
 TASK_SPACES = {"hand": 0, "rim": 1}  # control.py
 CONTROL_LAWS = ("cmc", "simplified")  # control.py
 QP_SOLVERS = ("dual_newton", "piqp")  # qp.ActivationQP(solver=...)
+MUSCLE_PATHS = {"geometry": 0, "table": 1}  # step.IC_PATHS
 REGRIP_STRATEGIES = ("none", "hand_over_hand", "push_pull")  # regrip.py
 #: how the user writes a body parameter (the coupled driver's ``[driver.params.body]``)
 FIELD_PREFIX = "driver.params.body."
@@ -76,6 +77,11 @@ class BodyParams:
     # "zajac" (Zajac 1989: rate interpolated in u) | "thelen" (OpenSim Thelen2003Muscle)
     activation_model: str = "paper"
     tendon_model: str = "elastic"  # "elastic" (eq 10-14) | "rigid" (eq 30)
+    # "geometry" (the wrap geometry at every body step) | "table" (bicubic Hermite table in the
+    # arm's joint angles, ~5x faster paths, within 0.023 mm of the geometry's moment arms;
+    # paths.path_table; the geometry outside the table's box)
+    muscle_paths: str = "geometry"
+    path_table_step: float = math.radians(1.0)  # [rad] the table's grid step
     min_activation: float = 0.01  # OpenSim Thelen2003Muscle minimum activation
     v_max: float = 10.0  # [l_opt/s] arm26 max contraction velocity
     a_f: float = 0.3  # arm26 force-velocity shape
@@ -141,6 +147,12 @@ def check_body_params(p: BodyParams, file: object = None) -> None:
             ("control_law", p.control_law in CONTROL_LAWS, _one_of(CONTROL_LAWS)),
             ("task_space", p.task_space in TASK_SPACES, _one_of(TASK_SPACES)),
             ("qp_solver", p.qp_solver in QP_SOLVERS, _one_of(QP_SOLVERS)),
+            ("muscle_paths", p.muscle_paths in MUSCLE_PATHS, _one_of(MUSCLE_PATHS)),
+            (
+                "path_table_step",
+                0.0 < p.path_table_step <= math.radians(5.0),
+                "a number in (0, 0.0873] [rad] (at most 5 degrees)",
+            ),
             ("control_period", p.control_period > 0.0, "a number > 0 [s]"),
             ("delay", p.delay >= 0.0, "a number >= 0 [s]"),
             ("strength_scale", p.strength_scale > 0.0, "a number > 0"),

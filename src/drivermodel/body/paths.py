@@ -328,3 +328,141 @@ class MusclePaths:
             floats[row, : len(arr)] = arr
         floats[PF_ELBOW, :2] = p.elbow
         return ints, floats
+
+
+# ---------------------------------------------------------------------------- path tables
+# ``muscle_paths = "table"`` (issue 17): l(q) from a table in each arm's (shoulder, elbow)
+# angles instead of the wrap geometry at every body step, as multidimensional-spline MTU
+# kinematics do (Sartori, Reggiani, van den Bogert & Lloyd 2012, J Biomech 45(3):595-601) and
+# OpenSim 4.5's FunctionBasedPath. Bicubic Hermite interpolation on a uniform grid of step h,
+# from the exact l and dl/dq of ``path_kernel`` at each node and the cross derivative
+# d2l/dq0 dq1 by central differences of the exact dl/dq. The moment arms are the interpolant's
+# own derivative (l and R = -dl/dq stay consistent). Error O(h^4) where l is smooth, O(h) in
+# the moment arm across a wrap's onset (l is C1 there); against the geometry at 1 degree:
+# lengths within 0.07 um and moment arms within 0.023 mm of the largest, 61 mm, over the whole
+# box, where l(q) has no jump (``analysis/path_tables.py``).
+
+#: the table's box [rad]: shoulder 40-160 deg, elbow 5-155 deg (both arms of the benchmark's
+#: coupled turns stay within 58-143 and 18-141 deg); outside it the body uses the geometry
+TABLE_BOX = (math.radians(40.0), math.radians(160.0), math.radians(5.0), math.radians(155.0))
+# the table's header (floats): box [rad] and grid step [rad]
+TH_LO0, TH_HI0, TH_LO1, TH_HI1, TH_STEP, N_TH = range(6)
+
+_TABLES: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}  # the tables built in this process
+
+
+#: a cell is left to the geometry where the table, at its centre or an edge's midpoint, is off
+#: the geometry by more than these: the jumps of l(q) where a path point enters a wrap circle
+#: (the triceps at ~146.5 deg of elbow flexion) would otherwise be smoothed over
+CELL_TOL_LENGTH = 1e-6  # [m]
+CELL_TOL_MOMENT_ARM = 1e-4  # [m]
+
+
+def path_table(
+    paths: MusclePaths, step: float, box: tuple[float, float, float, float] = TABLE_BOX
+) -> tuple[tuple[np.ndarray, np.ndarray], np.ndarray]:
+    """The path table of one arm's muscles, ((nodes, valid), header): nodes (n0, n1, M, 4)
+    [m, m/rad, m/rad, m/rad^2] (l, dl/dq0, dl/dq1, d2l/dq0 dq1 on the grid of ``step`` [rad]
+    over ``box`` [rad]), valid (n0 - 1, n1 - 1) uint8 (1: the cell is interpolated; 0: within
+    ``CELL_TOL_*`` of the geometry it is not, so the geometry is used there) and the header
+    (``TH_*``). Built once per process for each geometry, step and box."""
+    p = paths.packed
+    geometry = tuple(bytes(a) if isinstance(a, np.ndarray) else a for a in path_args(p))
+    key = (geometry, float(step), tuple(box))
+    if key not in _TABLES:
+        lo0, hi0, lo1, hi1 = box
+        n0 = int(math.ceil((hi0 - lo0) / step - 1e-9)) + 1
+        n1 = int(math.ceil((hi1 - lo1) / step - 1e-9)) + 1
+        g0, g1 = lo0 + step * np.arange(n0), lo1 + step * np.arange(n1)
+        m = p.n_muscles
+        length, dl = path_geometry(p, np.stack(np.meshgrid(g0, g1, indexing="ij"), -1))
+        f0, f1 = dl[..., 0], dl[..., 1]
+        f01 = 0.5 * (np.gradient(f0, step, axis=1) + np.gradient(f1, step, axis=0))
+        nodes = np.ascontiguousarray(np.stack([length, f0, f1, f01], -1))
+        header = np.array([lo0, g0[-1], lo1, g1[-1], step])
+        valid = np.ones((n0 - 1, n1 - 1), np.uint8)
+        # check each cell at its centre and its edges' midpoints against the geometry
+        c0, c1 = 0.5 * (g0[:-1] + g0[1:]), 0.5 * (g1[:-1] + g1[1:])
+        bad = np.zeros((n0 - 1, n1 - 1), bool)
+        for a, b in ((c0, c1), (g0[:-1], c1), (g0[1:], c1), (c0, g1[:-1]), (c0, g1[1:])):
+            q = np.stack(np.meshgrid(a, b, indexing="ij"), -1)
+            lg, dg = path_geometry(p, q)
+            flat = np.ascontiguousarray(q.reshape(-1, 2))
+            k = len(flat)
+            lt, vt, dt = np.zeros(k * m), np.zeros(k * m), np.zeros((k * m, 2))
+            table_path_kernel(flat, np.zeros_like(flat), nodes, valid, header, lt, vt, dt)
+            bad |= (np.abs(lt.reshape(lg.shape) - lg) > CELL_TOL_LENGTH).any(-1)
+            bad |= (np.abs(dt.reshape(dg.shape) - dg) > CELL_TOL_MOMENT_ARM).any((-1, -2))
+        valid[bad] = 0
+        _TABLES[key] = ((nodes, valid), header)
+    return _TABLES[key]
+
+
+def path_geometry(p: PackedPaths, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``path_kernel``'s l (..., M) [m] and dl/dq (..., M, 2) [m/rad] at any number of joint
+    angles q (..., 2) [rad] of one arm (the table's nodes and checks; the analysis)."""
+    shape, m = q.shape[:-1], p.n_muscles
+    flat = np.ascontiguousarray(q.reshape(-1, 2))
+    k = len(flat)
+    length, vel, dl = np.zeros(k * m), np.zeros(k * m), np.zeros((k * m, 2))
+    path_kernel(flat, np.zeros_like(flat), *path_args(p), length, vel, dl)
+    return length.reshape(*shape, m), dl.reshape(*shape, m, 2)
+
+
+@jit
+def _hermite(t):
+    """Cubic Hermite basis on [0, 1] (h00, h10, h01, h11) and its derivatives."""
+    t2 = t * t
+    t3 = t2 * t
+    return (
+        2.0 * t3 - 3.0 * t2 + 1.0, t3 - 2.0 * t2 + t, -2.0 * t3 + 3.0 * t2, t3 - t2,
+        6.0 * t2 - 6.0 * t, 3.0 * t2 - 4.0 * t + 1.0, -6.0 * t2 + 6.0 * t, 3.0 * t2 - 2.0 * t,
+    )  # fmt: skip
+
+
+@jit
+def table_path_kernel(q, qd, nodes, valid, th, out_l, out_v, out_L):
+    """``path_kernel``'s outputs from the table (``path_table``): l [m], dl/dt [m/s] and
+    L = dl/dq [m/rad] for every arm (rows arm-major), if every arm's (shoulder, elbow) is in
+    a valid cell of the table's box; returns whether it was (if not, it wrote nothing)."""
+    n_arms = q.shape[0]
+    n0, n1, n_m = nodes.shape[0], nodes.shape[1], nodes.shape[2]
+    h = th[TH_STEP]
+    for arm in range(n_arms):
+        a0, a1 = q[arm, 0], q[arm, 1]
+        if not (th[TH_LO0] <= a0 <= th[TH_HI0] and th[TH_LO1] <= a1 <= th[TH_HI1]):
+            return False
+        i = min(int((a0 - th[TH_LO0]) / h), n0 - 2)
+        j = min(int((a1 - th[TH_LO1]) / h), n1 - 2)
+        if valid[i, j] == 0:
+            return False
+    for arm in range(n_arms):
+        x = (q[arm, 0] - th[TH_LO0]) / h
+        y = (q[arm, 1] - th[TH_LO1]) / h
+        i = min(int(x), n0 - 2)
+        j = min(int(y), n1 - 2)
+        hx = _hermite(x - i)  # weights of the corners i (0, 1: value, slope) and i + 1 (2, 3)
+        hy = _hermite(y - j)
+        base = arm * n_m
+        for m in range(n_m):
+            val = 0.0
+            dx = 0.0
+            dy = 0.0
+            for c in range(4):  # corners (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)
+                ci = c % 2
+                cj = c // 2
+                f = nodes[i + ci, j + cj, m]
+                ax, bx, dax, dbx = hx[2 * ci], hx[2 * ci + 1], hx[4 + 2 * ci], hx[5 + 2 * ci]
+                ay, by, day, dby = hy[2 * cj], hy[2 * cj + 1], hy[4 + 2 * cj], hy[5 + 2 * cj]
+                f0 = h * f[1]
+                f1 = h * f[2]
+                f01 = h * h * f[3]
+                val += f[0] * ax * ay + f0 * bx * ay + f1 * ax * by + f01 * bx * by
+                dx += f[0] * dax * ay + f0 * dbx * ay + f1 * dax * by + f01 * dbx * by
+                dy += f[0] * ax * day + f0 * bx * day + f1 * ax * dby + f01 * bx * dby
+            r = base + m
+            out_l[r] = val
+            out_L[r, 0] = dx / h
+            out_L[r, 1] = dy / h
+            out_v[r] = out_L[r, 0] * qd[arm, 0] + out_L[r, 1] * qd[arm, 1]
+    return True

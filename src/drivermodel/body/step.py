@@ -28,6 +28,7 @@ from drivermodel.body.muscles import (
     contraction_kernel,
 )
 from drivermodel.body.paths import (
+    N_TH,
     PF_ELBOW,
     PF_PT_X,
     PF_PT_Y,
@@ -43,38 +44,30 @@ from drivermodel.body.paths import (
     PI_W_SIDE,
     PI_W_TURNS,
     path_kernel,
+    table_path_kernel,
 )
 from drivermodel.body.planar import constrained_acceleration
 
 # int pack: tendon model, activation model (kernel codes), muscles per arm, path points,
-# path segments, wraps
-IC_TENDON, IC_ACTIVATION, IC_N_MUSCLES, IC_N_POINTS, IC_N_SEGMENTS, IC_N_WRAPS, N_IC = range(7)
+# path segments, wraps, muscle paths (``params.MUSCLE_PATHS``: 0 geometry, 1 table)
+(
+    IC_TENDON, IC_ACTIVATION, IC_N_MUSCLES, IC_N_POINTS, IC_N_SEGMENTS, IC_N_WRAPS, IC_PATHS,
+    N_IC,
+) = range(8)  # fmt: skip
 # float pack: body step [s], K_a (eq 29), tau_act, tau_deact [s], minimum activation, wheel
 # damping [N m s/rad], stiffness [N m/rad], external wheel torque [N m], wheel radius [m],
-# wheel inertia [kg m^2]
+# wheel inertia [kg m^2], then the path table's header (``paths.TH_*``, N_TH floats)
 (
     FC_DT, FC_K_A, FC_TAU_ACT, FC_TAU_DEACT, FC_A_MIN, FC_DAMPING, FC_STIFFNESS, FC_TAU_EXT,
-    FC_RADIUS, FC_INERTIA, N_FC,
+    FC_RADIUS, FC_INERTIA, FC_TABLE,
 ) = range(11)  # fmt: skip
+N_FC = FC_TABLE + N_TH
 
 
 @jit
-def muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp):
-    """One body step's muscle work: eq 29 excitations, activation, paths, contraction, torques.
-
-    Writes tau (wheel: external - damping - stiffness; arms: R f = -(dl/dq)^T f).
-    """
+def _geometry_paths(ic, qa, va, st, dl_dq, pi, pf):
+    """The paths from the wrap geometry (``paths.path_kernel``) on the kernel's packs."""
     n_m, n_p, n_s, n_w = ic[IC_N_MUSCLES], ic[IC_N_POINTS], ic[IC_N_SEGMENTS], ic[IC_N_WRAPS]
-    a, u, force = st[S_A], st[S_U], st[S_FORCE]
-    k_a = fc[FC_K_A]
-    for i in range(a.shape[0]):  # eq 29
-        ui = a_tilde[i] + k_a * (a_tilde[i] - a[i])
-        u[i] = min(max(ui, 0.0), 1.0)
-    dt = fc[FC_DT]
-    activation_kernel(ic[IC_ACTIVATION], dt, u, a, fc[FC_TAU_ACT], fc[FC_TAU_DEACT], fc[FC_A_MIN])
-    n_arms = (q.shape[0] - 1) // 2
-    qa = q[1:].reshape((n_arms, 2))
-    va = v[1:].reshape((n_arms, 2))
     path_kernel(
         qa,
         va,
@@ -98,6 +91,32 @@ def muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp):
         st[S_V_MT],
         dl_dq,
     )
+
+
+@jit
+def muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, tab):
+    """One body step's muscle work: eq 29 excitations, activation, paths, contraction, torques.
+
+    Writes tau (wheel: external - damping - stiffness; arms: R f = -(dl/dq)^T f). The paths
+    come from the table ``tab`` = (nodes, valid) (``paths.path_table``) where ``ic[IC_PATHS]``
+    says so and every arm is in a valid cell of its box, else from the geometry.
+    """
+    n_m = ic[IC_N_MUSCLES]
+    a, u, force = st[S_A], st[S_U], st[S_FORCE]
+    k_a = fc[FC_K_A]
+    for i in range(a.shape[0]):  # eq 29
+        ui = a_tilde[i] + k_a * (a_tilde[i] - a[i])
+        u[i] = min(max(ui, 0.0), 1.0)
+    dt = fc[FC_DT]
+    activation_kernel(ic[IC_ACTIVATION], dt, u, a, fc[FC_TAU_ACT], fc[FC_TAU_DEACT], fc[FC_A_MIN])
+    n_arms = (q.shape[0] - 1) // 2
+    qa = q[1:].reshape((n_arms, 2))
+    va = v[1:].reshape((n_arms, 2))
+    table = ic[IC_PATHS] == 1 and table_path_kernel(
+        qa, va, tab[0], tab[1], fc[FC_TABLE : FC_TABLE + N_TH], st[S_L_MT], st[S_V_MT], dl_dq
+    )
+    if not table:
+        _geometry_paths(ic, qa, va, st, dl_dq, pi, pf)
     contraction_kernel(
         ic[IC_TENDON], dt, a, st[S_L_MT], st[S_V_MT], st[S_L_M], mp, force, st[S_K_F],
         st[S_F_P], st[S_V_M],
@@ -115,7 +134,7 @@ def muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp):
 
 @jit
 def body_step_kernel(
-    dt, tau_ext, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, geo, con, work, sol, acc
+    dt, tau_ext, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, tab, geo, con, work, sol, acc
 ):
     """One body step of dt [s] in place (module docstring), external wheel torque tau_ext
     [N m] (both also written to fc); returns the wheel angle [rad].
@@ -125,7 +144,7 @@ def body_step_kernel(
     """
     fc[FC_DT] = dt
     fc[FC_TAU_EXT] = tau_ext
-    muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp)
+    muscle_torques(ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, tab)
     constrained_acceleration(q, v, tau, geo, con, fc[FC_RADIUS], fc[FC_INERTIA], work, sol, acc)
     for i in range(q.shape[0]):  # semi-implicit Euler
         v[i] += acc[i] * dt
@@ -136,15 +155,16 @@ def body_step_kernel(
 @jit
 def body_step_delayed(
     dt, tau_ext, ring_q, ring_v, ring_i, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp,
-    geo, con, work, sol, acc,
+    tab, geo, con, work, sol, acc,
 ):  # fmt: skip
     """``body_step_kernel``, then, with a sensorimotor delay (ring_i = (index, delay steps),
     delay steps > 0), the new (q, v) into the next slot of the delay ring (ring_q, ring_v)
     that the controller senses from. Returns the wheel angle [rad]. ``Body.step`` is this
     call; a caller that fuses body steps with its own in one compiled loop calls it too."""
     wheel = body_step_kernel(
-        dt, tau_ext, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, geo, con, work, sol, acc
-    )
+        dt, tau_ext, ic, fc, q, v, a_tilde, st, dl_dq, tau, pi, pf, mp, tab, geo, con, work, sol,
+        acc,
+    )  # fmt: skip
     if ring_i[1] > 0:
         i = (ring_i[0] + 1) % ring_q.shape[0]
         ring_i[0] = i
