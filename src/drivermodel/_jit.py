@@ -9,6 +9,7 @@ Python: identical results, only slower.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import sys
@@ -17,6 +18,16 @@ from pathlib import Path
 from typing import Any
 
 _PACKAGE = Path(__file__).resolve().parent
+
+
+@functools.cache
+def source_digest() -> str:
+    """A hash of every source file of the package (hex): what the caches on disk are keyed by."""
+    digest = hashlib.sha256()
+    for f in sorted(_PACKAGE.rglob("*.py")):
+        digest.update(f.relative_to(_PACKAGE).as_posix().encode())
+        digest.update(f.read_bytes())
+    return digest.hexdigest()
 
 
 def _cache_dir() -> Path:
@@ -28,12 +39,8 @@ def _cache_dir() -> Path:
     activations by 1e-3). A folder keyed by a hash of every source file of the package makes
     any change recompile everything once.
     """
-    digest = hashlib.sha256()
-    for f in sorted(_PACKAGE.rglob("*.py")):
-        digest.update(f.relative_to(_PACKAGE).as_posix().encode())
-        digest.update(f.read_bytes())
     base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
-    return base / "drivermodel" / "numba" / digest.hexdigest()[:16]
+    return base / "drivermodel" / "numba" / source_digest()[:16]
 
 
 if "NUMBA_CACHE_DIR" not in os.environ:  # must be set before numba is imported

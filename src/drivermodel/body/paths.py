@@ -13,12 +13,18 @@ The tests check L against finite differences of l(q).
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import math
+import os
+import tempfile
+import zipfile
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
-from drivermodel._jit import jit
+from drivermodel._jit import jit, source_digest
 from drivermodel.body.muscle_set import ELBOW_IN_HUMERUS, MuscleSpec
 
 NOT_PULLEY = -(10**6)  # w_turns sentinel of an ordinary (non-pulley) wrap
@@ -365,37 +371,109 @@ def path_table(
     [m, m/rad, m/rad, m/rad^2] (l, dl/dq0, dl/dq1, d2l/dq0 dq1 on the grid of ``step`` [rad]
     over ``box`` [rad]), valid (n0 - 1, n1 - 1) uint8 (1: the cell is interpolated; 0: within
     ``CELL_TOL_*`` of the geometry it is not, so the geometry is used there) and the header
-    (``TH_*``). Built once per process for each geometry, step and box."""
+    (``TH_*``). Built once for each geometry, step and box (``_build_table``, ~0.2 s) and
+    kept on disk beside the compiled kernels, so that later processes load it (~1 ms)."""
     p = paths.packed
-    geometry = tuple(bytes(a) if isinstance(a, np.ndarray) else a for a in path_args(p))
-    key = (geometry, float(step), tuple(box))
-    if key not in _TABLES:
-        lo0, hi0, lo1, hi1 = box
-        n0 = int(math.ceil((hi0 - lo0) / step - 1e-9)) + 1
-        n1 = int(math.ceil((hi1 - lo1) / step - 1e-9)) + 1
-        g0, g1 = lo0 + step * np.arange(n0), lo1 + step * np.arange(n1)
-        m = p.n_muscles
-        length, dl = path_geometry(p, np.stack(np.meshgrid(g0, g1, indexing="ij"), -1))
-        f0, f1 = dl[..., 0], dl[..., 1]
-        f01 = 0.5 * (np.gradient(f0, step, axis=1) + np.gradient(f1, step, axis=0))
-        nodes = np.ascontiguousarray(np.stack([length, f0, f1, f01], -1))
-        header = np.array([lo0, g0[-1], lo1, g1[-1], step])
-        valid = np.ones((n0 - 1, n1 - 1), np.uint8)
-        # check each cell at its centre and its edges' midpoints against the geometry
-        c0, c1 = 0.5 * (g0[:-1] + g0[1:]), 0.5 * (g1[:-1] + g1[1:])
-        bad = np.zeros((n0 - 1, n1 - 1), bool)
-        for a, b in ((c0, c1), (g0[:-1], c1), (g0[1:], c1), (c0, g1[:-1]), (c0, g1[1:])):
-            q = np.stack(np.meshgrid(a, b, indexing="ij"), -1)
-            lg, dg = path_geometry(p, q)
-            flat = np.ascontiguousarray(q.reshape(-1, 2))
-            k = len(flat)
-            lt, vt, dt = np.zeros(k * m), np.zeros(k * m), np.zeros((k * m, 2))
-            table_path_kernel(flat, np.zeros_like(flat), nodes, valid, header, lt, vt, dt)
-            bad |= (np.abs(lt.reshape(lg.shape) - lg) > CELL_TOL_LENGTH).any(-1)
-            bad |= (np.abs(dt.reshape(dg.shape) - dg) > CELL_TOL_MOMENT_ARM).any((-1, -2))
-        valid[bad] = 0
-        _TABLES[key] = ((nodes, valid), header)
+    geometry = tuple(
+        (a.dtype.str, a.shape, a.tobytes()) if isinstance(a, np.ndarray) else a
+        for a in path_args(p)
+    )
+    key = (geometry, float(step), tuple(float(b) for b in box))
+    if key in _TABLES:
+        return _TABLES[key]
+    lo0, hi0, lo1, hi1 = box
+    n0 = int(math.ceil((hi0 - lo0) / step - 1e-9)) + 1
+    n1 = int(math.ceil((hi1 - lo1) / step - 1e-9)) + 1
+    g0, g1 = lo0 + step * np.arange(n0), lo1 + step * np.arange(n1)
+    header = np.array([lo0, g0[-1], lo1, g1[-1], step])
+    file = _table_file(key)
+    table = _load_table(file, (n0, n1, p.n_muscles), header) if file is not None else None
+    if table is None:
+        table = _build_table(p, g0, g1, header)
+        if file is not None:
+            _save_table(file, *table, header)
+    _TABLES[key] = (table, header)
     return _TABLES[key]
+
+
+def _build_table(
+    p: PackedPaths, g0: np.ndarray, g1: np.ndarray, header: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """(nodes, valid) of ``path_table`` on the grid g0 x g1 [rad] from the geometry (~0.2 s)."""
+    m, step = p.n_muscles, header[TH_STEP]
+    length, dl = path_geometry(p, np.stack(np.meshgrid(g0, g1, indexing="ij"), -1))
+    f0, f1 = dl[..., 0], dl[..., 1]
+    f01 = 0.5 * (np.gradient(f0, step, axis=1) + np.gradient(f1, step, axis=0))
+    nodes = np.ascontiguousarray(np.stack([length, f0, f1, f01], -1))
+    valid = np.ones((len(g0) - 1, len(g1) - 1), np.uint8)
+    # check each cell at its centre and its edges' midpoints against the geometry
+    c0, c1 = 0.5 * (g0[:-1] + g0[1:]), 0.5 * (g1[:-1] + g1[1:])
+    bad = np.zeros(valid.shape, bool)
+    for a, b in ((c0, c1), (g0[:-1], c1), (g0[1:], c1), (c0, g1[:-1]), (c0, g1[1:])):
+        q = np.stack(np.meshgrid(a, b, indexing="ij"), -1)
+        lg, dg = path_geometry(p, q)
+        flat = np.ascontiguousarray(q.reshape(-1, 2))
+        k = len(flat)
+        lt, vt, dt = np.zeros(k * m), np.zeros(k * m), np.zeros((k * m, 2))
+        table_path_kernel(flat, np.zeros_like(flat), nodes, valid, header, lt, vt, dt)
+        bad |= (np.abs(lt.reshape(lg.shape) - lg) > CELL_TOL_LENGTH).any(-1)
+        bad |= (np.abs(dt.reshape(dg.shape) - dg) > CELL_TOL_MOMENT_ARM).any((-1, -2))
+    valid[bad] = 0
+    return nodes, valid
+
+
+def _table_file(key: tuple) -> Path | None:
+    """Where the table of ``key`` is kept on disk: beside the compiled kernels
+    (``NUMBA_CACHE_DIR``, ``drivermodel._jit``), named by a hash of the key and of the
+    package's source (a change of either is a new file); None without a cache folder."""
+    root = os.environ.get("NUMBA_CACHE_DIR", "")
+    if not root:
+        return None
+    digest = hashlib.sha256(source_digest().encode())
+    digest.update(repr(key).encode())
+    return Path(root) / "path_tables" / f"{digest.hexdigest()[:32]}.npz"
+
+
+def _load_table(
+    file: Path, shape: tuple[int, int, int], header: np.ndarray
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """(nodes, valid) from ``file`` if it holds a table of this grid (``shape`` = nodes per
+    angle and muscles, the same ``header``), else None (missing, damaged or foreign: rebuilt)."""
+    n0, n1, m = shape
+    try:
+        with np.load(file, allow_pickle=False) as f:
+            nodes, valid, h = f["nodes"], f["valid"], f["header"]
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):
+        return None
+    if (
+        nodes.dtype != np.float64
+        or nodes.shape != (n0, n1, m, 4)
+        or valid.dtype != np.uint8
+        or valid.shape != (n0 - 1, n1 - 1)
+        or not np.array_equal(h, header)
+    ):
+        return None
+    return np.ascontiguousarray(nodes), np.ascontiguousarray(valid)
+
+
+def _save_table(file: Path, nodes: np.ndarray, valid: np.ndarray, header: np.ndarray) -> None:
+    """Write the table to ``file`` whole or not at all (a temporary file renamed: processes
+    that build the same table at once each replace it with the same bytes). A folder that
+    cannot be written is no error: the next process builds the table again."""
+    tmp = None
+    try:
+        file.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=file.parent, prefix=file.stem, suffix=".tmp")
+        with os.fdopen(fd, "wb") as f:
+            np.savez(f, nodes=nodes, valid=valid, header=header)
+        os.replace(tmp, file)
+        tmp = None
+    except OSError:
+        pass
+    finally:
+        if tmp is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
 
 
 def path_geometry(p: PackedPaths, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
