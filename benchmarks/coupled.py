@@ -35,8 +35,9 @@ versions can be compared side by side, run after run.
 machine's speed at the time (rtf figures of two machines, or two moments of a shared one,
 compare only at similar values).
 ``variants``: the controlled case at cheaper rates (the arm's QP at 20 ms; also the body at
-2 ms) and with the muscle paths from the table (``muscle_paths = "table"``), with what each
-changes in one fixed-seed turn's swing width and time at max intensity.
+2 ms) and with the muscle paths from the wrap geometry at every body step
+(``muscle_paths = "geometry"``, the default until 2026-12-24), with what each changes in one
+fixed-seed turn's swing width and time at max intensity.
 """
 
 from __future__ import annotations
@@ -78,8 +79,9 @@ CASES = {"turn": BASE, "controlled": {**BASE, "driver.params.cognition": {"theta
 VARIANTS = {
     "arm_qp_20ms": {"driver.params.arm_control_period": 0.02},
     "arm_qp_20ms_body_2ms": {"driver.params.arm_control_period": 0.02, "rates.body_step": 0.002},
-    # the default rates, the muscle paths from the table (body/paths.py ``path_table``)
-    "muscle_paths_table": {"driver.params.body.muscle_paths": "table"},
+    # the default rates, the muscle paths from the wrap geometry at every body step (the
+    # default until 2026-12-24; the default reads them from body/paths.py's ``path_table``)
+    "muscle_paths_geometry": {"driver.params.body.muscle_paths": "geometry"},
 }
 ACCURACY_RUN = {"run.seed": 6, "run.duration": 30.0, "output.ssm": False}
 

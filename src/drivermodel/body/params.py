@@ -77,10 +77,10 @@ class BodyParams:
     # "zajac" (Zajac 1989: rate interpolated in u) | "thelen" (OpenSim Thelen2003Muscle)
     activation_model: str = "paper"
     tendon_model: str = "elastic"  # "elastic" (eq 10-14) | "rigid" (eq 30)
-    # "geometry" (the wrap geometry at every body step) | "table" (bicubic Hermite table in the
-    # arm's joint angles, ~5x faster paths, within 0.023 mm of the geometry's moment arms;
-    # paths.path_table; the geometry outside the table's box)
-    muscle_paths: str = "geometry"
+    # "table" (default since 2026-12-24: bicubic Hermite table in the arm's joint angles, ~5x
+    # faster paths, within 0.023 mm of the geometry's moment arms; paths.path_table; the
+    # geometry outside the table's box) | "geometry" (the wrap geometry at every body step)
+    muscle_paths: str = "table"
     path_table_step: float = math.radians(1.0)  # [rad] the table's grid step
     min_activation: float = 0.01  # OpenSim Thelen2003Muscle minimum activation
     v_max: float = 10.0  # [l_opt/s] arm26 max contraction velocity

@@ -7,8 +7,9 @@ compile takes 30-60 s, a cache load about a second. This command runs one couple
 the demo scenario shipped with the package (the coupled driver, both arms, in SUMO traffic)
 into a temporary folder and deletes it, compiles the writable-array variant of each kernel
 that the run called with a read-only array (the QP's fallback path), and solves one
-gap-acceptance prediction. Run it once after installing or updating; afterwards it takes a
-few seconds.
+gap-acceptance prediction. The run also builds the muscle-path table (``body/paths.py``) and
+keeps it beside the compiled kernels. Run it once after installing or updating; afterwards it
+takes a few seconds.
 """
 
 from __future__ import annotations

@@ -41,9 +41,17 @@ COLUMNS = (
 )  # fmt: skip
 
 
-def trace(name: str) -> pd.DataFrame:
+#: the path form the references were written with: the wrap geometry at every body step (the
+#: default until 2026-12-24, when the table in the joint angles became it)
+GEOMETRY = {"driver.params.body.muscle_paths": "geometry"}
+
+
+def trace(name: str, extra: dict | None = None) -> pd.DataFrame:
+    """The case's trace (``COLUMNS``) with the scenario's defaults and ``extra`` overrides."""
     scenario, overrides = CASES[name]
-    s = load_scenario(REPO / "scenarios" / scenario, {"output.ssm": False, **overrides})
+    s = load_scenario(
+        REPO / "scenarios" / scenario, {"output.ssm": False, **overrides, **(extra or {})}
+    )
     with tempfile.TemporaryDirectory() as tmp:
         r = run_scenario(s, tmp)
         if r.status == "failed":
@@ -55,5 +63,5 @@ def trace(name: str) -> pd.DataFrame:
 if __name__ == "__main__":
     for case in CASES:
         out = HERE / f"coupled_reference_{case}.csv.gz"
-        trace(case).to_csv(out, index=False, float_format="%.17g")
+        trace(case, GEOMETRY).to_csv(out, index=False, float_format="%.17g")
         print(out)
