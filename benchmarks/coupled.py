@@ -59,6 +59,7 @@ REPO = Path(__file__).resolve().parents[1]
 SRC = os.environ.get("DRIVERMODEL_BENCH_SRC", str(REPO / "src"))
 sys.path.insert(0, SRC)
 
+from drivermodel.errors import InputError  # noqa: E402
 from drivermodel.scenario import load_scenario  # noqa: E402
 from drivermodel.sim import run_scenario  # noqa: E402
 from drivermodel.sim.build import traffic_config  # noqa: E402
@@ -310,6 +311,11 @@ def main(argv: list[str] | None = None) -> int:
     )
     out["variants"] = {}
     for name, ov in {"default": {}, **VARIANTS}.items():
+        try:  # an older source tree (DRIVERMODEL_BENCH_SRC) may not have a variant's field
+            load_scenario(SCENARIO, {**CASES["controlled"], **ov})
+        except InputError as err:
+            print(f"variant {name:>22}: not in this source tree ({err.one_line()})")
+            continue
         best = min(
             (_run({**CASES["controlled"], **ov}) for _ in range(args.repeat)),
             key=lambda s: s["wall_time_s"],
