@@ -42,6 +42,7 @@ def test_a_table_is_written_once_and_loaded_to_the_bit(fresh, monkeypatch) -> No
     paths = P.MusclePaths(default_muscles(), 1)
     built = P.path_table(paths, STEP, SMALL_BOX)
     (file,) = _files(fresh)
+    assert file.stat().st_mode & 0o777 == 0o644  # other users of a shared cache can read it
     P._TABLES.clear()  # a new process: nothing in memory
 
     def no_build(*_a, **_k):

@@ -466,6 +466,7 @@ def _save_table(file: Path, nodes: np.ndarray, valid: np.ndarray, header: np.nda
         fd, tmp = tempfile.mkstemp(dir=file.parent, prefix=file.stem, suffix=".tmp")
         with os.fdopen(fd, "wb") as f:
             np.savez(f, nodes=nodes, valid=valid, header=header)
+        os.chmod(tmp, 0o644)  # readable by the other users of a shared cache (mkstemp: 0600)
         os.replace(tmp, file)
         tmp = None
     except OSError:
