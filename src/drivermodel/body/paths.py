@@ -13,19 +13,19 @@ The tests check L against finite differences of l(q).
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import math
 import os
-import tempfile
 import zipfile
 from dataclasses import dataclass
+from io import BytesIO
 from pathlib import Path
 
 import numpy as np
 
 from drivermodel._jit import jit, source_digest
 from drivermodel.body.muscle_set import ELBOW_IN_HUMERUS, MuscleSpec
+from drivermodel.io import atomic_write_bytes
 
 NOT_PULLEY = -(10**6)  # w_turns sentinel of an ordinary (non-pulley) wrap
 
@@ -354,7 +354,8 @@ TABLE_BOX = (math.radians(40.0), math.radians(160.0), math.radians(5.0), math.ra
 # the table's header (floats): box [rad] and grid step [rad]
 TH_LO0, TH_HI0, TH_LO1, TH_HI1, TH_STEP, N_TH = range(6)
 
-_TABLES: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}  # the tables built in this process
+#: the tables of this process by geometry, step and box: ((nodes, valid), header)
+_TABLES: dict[tuple, tuple[tuple[np.ndarray, np.ndarray], np.ndarray]] = {}
 
 
 #: a cell is left to the geometry where the table, at its centre or an edge's midpoint, is off
@@ -457,24 +458,18 @@ def _load_table(
 
 
 def _save_table(file: Path, nodes: np.ndarray, valid: np.ndarray, header: np.ndarray) -> None:
-    """Write the table to ``file`` whole or not at all (a temporary file renamed: processes
-    that build the same table at once each replace it with the same bytes). A folder that
-    cannot be written is no error: the next process builds the table again."""
-    tmp = None
+    """Write the table to ``file`` whole or not at all (``io.atomic_write_bytes``: processes
+    that build the same table at once each replace it with the same bytes), readable by the
+    other users of a shared cache. A folder that cannot be written is no error: the next
+    process builds the table again."""
+    buf = BytesIO()
+    np.savez(buf, nodes=nodes, valid=valid, header=header)
     try:
         file.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=file.parent, prefix=file.stem, suffix=".tmp")
-        with os.fdopen(fd, "wb") as f:
-            np.savez(f, nodes=nodes, valid=valid, header=header)
-        os.chmod(tmp, 0o644)  # readable by the other users of a shared cache (mkstemp: 0600)
-        os.replace(tmp, file)
-        tmp = None
+        atomic_write_bytes(file, buf.getvalue())
+        os.chmod(file, 0o644)
     except OSError:
         pass
-    finally:
-        if tmp is not None:
-            with contextlib.suppress(OSError):
-                os.unlink(tmp)
 
 
 def path_geometry(p: PackedPaths, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
