@@ -21,6 +21,10 @@ regrips shift by a body step or so). Held for the default: the same number of sa
 swing within ``TOL_SWING_TABLE`` = 1e-5 m and the lateral offset within ``TOL_OFFSET_TABLE`` =
 2e-4 m at every sample.
 
+Both tests give the arms the wheel error unsaturated, as when the references were written
+(``UNSATURATED``: ``task_error_max`` above pi); the default saturates it at 1 rad, which
+changes the two-way turn (``tests/body/test_body_task_error.py``).
+
 The references (``data/coupled_reference_*.csv.gz``, ``data/make_coupled_reference.py``) were
 written by main 1cde531, whose recorded ``wheel_rate`` lagged one sample (issue 16: the
 driver's ``trace()`` set it after the loop had read it). The fixed driver records the rate of
@@ -55,7 +59,7 @@ def _maker():
 def test_fixed_seed_trace_equals_the_reference(case: str) -> None:
     ref = pd.read_csv(DATA / f"coupled_reference_{case}.csv.gz")
     maker = _maker()
-    new = maker.trace(case, maker.GEOMETRY)
+    new = maker.trace(case, {**maker.GEOMETRY, **maker.UNSATURATED})
     assert len(new) == len(ref), (len(new), len(ref))
     for col in ref.columns:
         if col == "wheel_rate":
@@ -76,7 +80,8 @@ def test_fixed_seed_trace_equals_the_reference(case: str) -> None:
 @pytest.mark.parametrize("case", ["twoway", "tight_left"])
 def test_the_default_table_paths_swing_within_10_um_of_the_reference(case: str) -> None:
     ref = pd.read_csv(DATA / f"coupled_reference_{case}.csv.gz")
-    new = _maker().trace(case)  # the defaults: the muscle paths from the table
+    maker = _maker()
+    new = maker.trace(case, maker.UNSATURATED)  # the default muscle paths: from the table
     assert len(new) == len(ref), (len(new), len(ref))
     offset_new, offset_ref = new["lateral_offset"].to_numpy(), ref["lateral_offset"].to_numpy()
     assert not np.array_equal(offset_new, offset_ref)  # the table is in use: not the geometry

@@ -259,7 +259,16 @@ class Body(Hands):
         """One control step: task-space CMC -> QP (``qp_solver``) -> held activations a~
         (eq 17-32)."""
         q_s, v_s = self._sensed()
-        theta_d, rate_d, accel_d = self._update_grips() if self.regrip.enabled else self._target
+        if self.regrip.enabled:
+            theta_d, rate_d, accel_d = self._update_grips()
+        else:
+            # the error the task is given is saturated: the hand's target is a point on the rim,
+            # which for a wheel error past pi would alias to the other way round the rim (the
+            # wheel then turns away from its target and winds up)
+            theta_d, rate_d, accel_d = self._target
+            e_max, theta_s = self.params.task_error_max, float(q_s[0])
+            if abs(theta_d - theta_s) > e_max:
+                theta_d = theta_s + math.copysign(e_max, theta_d - theta_s)
         self.controller.compute(
             q_s, v_s, theta_d, rate_d, accel_d, external_wheel_torque, *self._control_args
         )

@@ -96,6 +96,12 @@ class BodyParams:
     k_x: float = 100.0  # [1/s^2] task stiffness (OpenSim CMC kp)
     k_v: float = 20.0  # [1/s] task damping (OpenSim CMC kv = 2 sqrt(kp))
     k_a: float = 1.0  # excitation gain (eq 29)
+    #: [rad] largest wheel error the task is given without regrips (with regrips: the
+    #: planner's ``error_max``). The hand's target is a rim point, which for an error past pi
+    #: aliases to the other way round the rim; with k_x / k_v = 5 /s, 1 rad still allows wheel
+    #: rates of ~5 rad/s without a rate feed-forward. A value above pi (e.g. 1e6) gives the
+    #: unsaturated task of the fixed-seed reference traces
+    task_error_max: float = 1.0
     k_posture: float = 40.0  # [N m/rad] null-space posture stiffness
     d_posture: float = 4.0  # [N m s/rad] null-space posture damping
     simplified_stiffness: float = 3000.0  # [N/m] eq 33 task stiffness
@@ -155,6 +161,7 @@ def check_body_params(p: BodyParams, file: object = None) -> None:
             ),
             ("control_period", p.control_period > 0.0, "a number > 0 [s]"),
             ("delay", p.delay >= 0.0, "a number >= 0 [s]"),
+            ("task_error_max", p.task_error_max > 0.0, "a number > 0 [rad]"),
             ("strength_scale", p.strength_scale > 0.0, "a number > 0"),
             ("tau_act", 0.0 < p.tau_act < p.tau_deact, "0 < tau_act < tau_deact [s]"),
             ("regrip", p.regrip in REGRIP_STRATEGIES, _one_of(REGRIP_STRATEGIES)),

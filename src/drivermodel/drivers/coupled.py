@@ -277,9 +277,13 @@ class CoupledDriver:
                 pure_pursuit(state, self._path, p.lookahead, self.ctx.vehicle)
                 * self.ctx.vehicle.steering_ratio
             )
-            self.wheel_target = need if self.phase != "waiting" else g * need
+            target = need if self.phase != "waiting" else g * need
             if self.phase == "approaching" and state.vx < 0.5:
-                self.wheel_target = 0.0  # standing in a queue: the wheel stays straight
+                target = 0.0  # standing in a queue: the wheel stays straight
+            # no wind-up: the target leads the wheel by at most what the arms are given
+            # (body.task_error_max), not by what a car that has left its path would need
+            lead, wheel = self.body.params.task_error_max, self.body.wheel_angle
+            self.wheel_target = min(max(target, wheel - lead), wheel + lead)
             self.body.set_wheel_target(self.wheel_target)
         else:
             r = abs(self.x_rel) / p.x_full  # the decision's magnitude (go_reference units)

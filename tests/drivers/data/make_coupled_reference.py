@@ -44,6 +44,9 @@ COLUMNS = (
 #: the path form the references were written with: the wrap geometry at every body step (the
 #: default until 2026-12-24, when the table in the joint angles became it)
 GEOMETRY = {"driver.params.body.muscle_paths": "geometry"}
+#: the task the references were written with: the wheel error handed to the arms unsaturated
+#: (``task_error_max`` above pi; the default saturates it at 1 rad since 2026-12-25)
+UNSATURATED = {"driver.params.body.task_error_max": 1e6}
 
 
 def trace(name: str, extra: dict | None = None) -> pd.DataFrame:
@@ -63,5 +66,5 @@ def trace(name: str, extra: dict | None = None) -> pd.DataFrame:
 if __name__ == "__main__":
     for case in CASES:
         out = HERE / f"coupled_reference_{case}.csv.gz"
-        trace(case, GEOMETRY).to_csv(out, index=False, float_format="%.17g")
+        trace(case, {**GEOMETRY, **UNSATURATED}).to_csv(out, index=False, float_format="%.17g")
         print(out)
