@@ -36,3 +36,28 @@ def _run_one(job: tuple[str, dict, str]) -> dict:
 
     scenario, over, out = job
     return run_scenario(load_scenario(scenario, over), out).summary
+
+
+def synthetic_folder(out: Path, n: int = 6) -> list[dict]:
+    """A batch folder as ``drivermodel batch`` leaves it: plan.json, run folders (their
+    ``summary.json``, hand-written), summary table."""
+    import json
+
+    from drivermodel.batch.store import write_summary
+
+    plan = []
+    for i in range(n):
+        ph = "aggressive" if i % 2 else "conservative"
+        rid = f"r{i}"
+        d = out / "runs" / rid
+        d.mkdir(parents=True)
+        summary = {
+            "run_id": rid, "status": "ok", "seed": i // 2, "scenario": "allway_stop",
+            "network": "allway_stop", "accepted_gap_tta": 4.0 + i, "min_pet": 1.0 + i,
+            "swing_width": 0.2 + 0.01 * i, "collision_sumo": False, "went": True,
+        }  # fmt: skip
+        (d / "summary.json").write_text(json.dumps(summary))
+        plan.append({"run_id": rid, "labels": {"phenotype": ph}, "overrides": {}})
+    (out / "plan.json").write_text(json.dumps(plan))
+    write_summary(out, plan)
+    return plan

@@ -13,7 +13,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from _support import REPO, cli_env
+from _support import REPO, cli_env, synthetic_folder
 from drivermodel.batch import load_batch, run_batch
 from drivermodel.batch.spec import MAX_RUNS, RESERVED
 from drivermodel.batch.store import LOCK_NAME, batch_lock, write_summary
@@ -84,26 +84,6 @@ def test_the_lock_is_released_after_a_batch(tmp_path):
 
 
 # ---- atomic summaries, damaged folders, rebuild -------------------------------------------
-def synthetic_folder(out: Path, n: int = 6) -> list[dict]:
-    """A batch folder as ``drivermodel batch`` leaves it: plan.json, run folders, summary."""
-    plan = []
-    for i in range(n):
-        ph = "aggressive" if i % 2 else "conservative"
-        rid = f"r{i}"
-        d = out / "runs" / rid
-        d.mkdir(parents=True)
-        summary = {
-            "run_id": rid, "status": "ok", "seed": i // 2, "scenario": "allway_stop",
-            "network": "allway_stop", "accepted_gap_tta": 4.0 + i, "min_pet": 1.0 + i,
-            "swing_width": 0.2 + 0.01 * i, "collision_sumo": False, "went": True,
-        }  # fmt: skip
-        (d / "summary.json").write_text(json.dumps(summary))
-        plan.append({"run_id": rid, "labels": {"phenotype": ph}, "overrides": {}})
-    (out / "plan.json").write_text(json.dumps(plan))
-    write_summary(out, plan)
-    return plan
-
-
 def test_summary_writes_are_atomic(tmp_path, monkeypatch):
     plan = synthetic_folder(tmp_path)
     before = (tmp_path / "summary.parquet").read_bytes()

@@ -5,6 +5,11 @@ stdout; with ``--views`` each run's animated viewer too, linked from the report.
 Thresholds default to the batch file's ``[report.thresholds]`` (see
 ``drivermodel.metrics.thresholds``); ``--threshold`` overrides them, e.g.
 ``--threshold pet_conflict=2.0`` for SUMO's SSM PET threshold.
+
+The report folder (``--out``, default ``DIR/report``) is replaced as a whole, so it must be new,
+empty, or a report folder this command wrote (marked by its ``.drivermodel-report`` file) that
+holds nothing else: any other existing ``--out`` (a folder of your own files, a report folder
+you added a file to, one written before the marker) is refused (exit 2) and left untouched.
 """
 
 from __future__ import annotations
@@ -17,7 +22,14 @@ from pathlib import Path
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("report", help="report on a batch's results", description=__doc__)
     p.add_argument("dir", type=Path, help="a batch output folder (with summary.parquet)")
-    p.add_argument("--out", type=Path, default=None, help="report folder (default: DIR/report)")
+    p.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="report folder (default: DIR/report): new, empty, or a report folder this "
+        "command wrote (with its .drivermodel-report marker and nothing else); anything else "
+        "is refused, never replaced",
+    )
     p.add_argument("--seed", type=int, default=0, help="seed of the bootstraps (default 0)")
     p.add_argument(
         "--threshold",

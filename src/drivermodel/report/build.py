@@ -32,6 +32,7 @@ from drivermodel.report.compare import factor_independent, paired_comparisons
 from drivermodel.report.figures import acceptance_figure, ecdf_figure, trajectory_figure
 from drivermodel.report.gap_tables import critical_gap_table, hcm_reference, merge_identical
 from drivermodel.report.gaps import batch_gaps
+from drivermodel.report.out_folder import check_out, mark
 from drivermodel.report.page import PageContent, render_page, summary_table
 from drivermodel.report.tables import group_columns, metrics_table, rates_table
 from drivermodel.report.views import VIEWS_DIR, runs_section, write_views
@@ -82,9 +83,11 @@ def build(
     """:func:`build_report`, returning the :class:`Report` (HTML path and summary numbers).
 
     ``batch_dir`` holds ``summary.parquet`` (written by ``drivermodel batch``); the report goes
-    to ``out`` (default ``<batch_dir>/report``). ``seed`` seeds every bootstrap, so the same
-    batch gives the same report; ``n_boot`` resamples behind each interval of a measure or a
-    paired difference, ``n_boot_gaps`` behind each critical gap's. ``thresholds`` default to
+    to ``out`` (default ``<batch_dir>/report``), which must be new, empty or a report folder
+    this function wrote holding nothing else (:mod:`drivermodel.report.out_folder`). ``seed``
+    seeds every bootstrap, so the same batch gives the same report; ``n_boot`` resamples
+    behind each interval of a measure or a paired difference, ``n_boot_gaps`` behind each
+    critical gap's. ``thresholds`` default to
     the batch file's ``[report.thresholds]`` over :class:`SafetyThresholds`. ``views``: also
     write each finished run's viewer (``views/<run_id>.html``,
     :mod:`drivermodel.report.views`), linked from the report.
@@ -95,12 +98,7 @@ def build(
     df, axes = read_batch_folder(batch_dir)
     t = thresholds if thresholds is not None else resolve_thresholds(batch_dir)
     final = Path(out) if out is not None else batch_dir / "report"
-    if final.exists() and (
-        not final.is_dir() or (any(final.iterdir()) and not (final / "report.html").exists())
-    ):
-        raise InputError(
-            None, "--out", str(final), "a new folder, an empty one or an earlier report folder"
-        )
+    check_out(final)  # replaces only a report folder it wrote, holding only what it wrote
     writable_folder(final.parent, "--out")
     # built in a temporary folder beside the final one (relative links stay the same) and
     # renamed into place: a failure or a kill leaves the old report, never half a new one
@@ -111,6 +109,7 @@ def build(
         if not views and old_views.is_dir():  # keep the viewers written before
             shutil.copytree(old_views, work / VIEWS_DIR)
         report = _write(batch_dir, df, axes, work, seed, t, n_boot, n_boot_gaps, views)
+        mark(work)
         publish_run_folder(work, final)
     except BaseException:
         shutil.rmtree(work, ignore_errors=True)
