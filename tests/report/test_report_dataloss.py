@@ -4,11 +4,14 @@ nothing else, and the run ids and run folders it reads from a batch folder stay 
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
-from _support import synthetic_folder
+from _support import REPO, synthetic_folder
+from drivermodel.batch.store import write_summary
 from drivermodel.cli import main as cli_main
 from drivermodel.errors import InputError
 from drivermodel.report.build import build_report
@@ -101,3 +104,74 @@ def test_the_rule_is_in_the_report_help(capsys):
         cli_main(["report", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert MARKER in text and "refused" in text and "never replaced" in text
+
+
+# ---- run ids and run folders: plain names inside the batch folder -------------------------
+@pytest.fixture(scope="module")
+def real_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The folder of one real (short) run of the all-way stop, to copy into batch folders."""
+    from drivermodel.scenario import load_scenario
+    from drivermodel.sim import run_scenario
+
+    s = load_scenario(REPO / "scenarios" / "allway_stop.toml", {"run.duration": 20.0})
+    result = run_scenario(s, tmp_path_factory.mktemp("real") / "runs")
+    assert result.status in ("ok", "collision"), result.message
+    return result.run_dir
+
+
+def batch_of(real_run: Path, batch: Path, run_id: str | None = None) -> pd.DataFrame:
+    """A batch folder holding a copy of the real run (as ``run_id``, default its own) with its
+    plan and summary table as ``drivermodel batch`` writes them."""
+    rid = run_id or real_run.name
+    shutil.copytree(real_run, batch / "runs" / rid)
+    plan = [{"run_id": rid, "labels": {}, "overrides": {}}]
+    (batch / "plan.json").write_text(json.dumps(plan))
+    return write_summary(batch, plan)
+
+
+def test_a_run_id_in_the_summary_table_cannot_write_a_viewer_outside(tmp_path, capsys, real_run):
+    batch = tmp_path / "a" / "b"
+    df = batch_of(real_run, batch)
+    df.loc[0, "run_id"] = "../../../X"  # its run_dir still names the real run folder
+    df.to_parquet(batch / "summary.parquet", index=False)
+    assert cli_main(["report", str(batch), "--views"]) == 2
+    line = one_line(capsys)
+    assert f"{batch / 'summary.parquet'}: run_id (row 1) = '../../../X': a run id" in line
+    assert "--rebuild" in line
+    assert not list(tmp_path.rglob("*.html")) and not (batch / "report").exists()
+    df.loc[0, "run_id"] = real_run.name
+    df.loc[0, "run_dir"] = "../elsewhere"  # a run folder outside
+    df.to_parquet(batch / "summary.parquet", index=False)
+    assert cli_main(["report", str(batch)]) == 2
+    assert f"run_dir (run {real_run.name}) = '../elsewhere'" in one_line(capsys)
+    for bad in ("/etc", "..", ".hidden", "a/b", "", "x\x00y", "-rf"):
+        df.loc[0, "run_id"], df.loc[0, "run_dir"] = bad, None
+        df.to_parquet(batch / "summary.parquet", index=False)
+        with pytest.raises(InputError, match="run_id"):
+            build_report(batch)
+    assert not (batch / "report").exists()
+
+
+def test_a_run_id_in_the_plan_cannot_read_or_write_outside(tmp_path, capsys, real_run):
+    batch = tmp_path / "a" / "b"
+    batch_of(real_run, batch)
+    victim = tmp_path / "victim"  # a finished run's folder outside the batch folder, without
+    shutil.copytree(real_run, victim)  # its metrics: the rebuild would compute and write them
+    summary = json.loads((victim / "summary.json").read_text())
+    summary.pop("swing_width")
+    (victim / "summary.json").write_text(json.dumps(summary))
+    before = tree(tmp_path)
+    for rid in ("../../victim", str(victim), "/etc"):
+        (batch / "plan.json").write_text(json.dumps([{"run_id": rid, "labels": {}}]))
+        before["a/b/plan.json"] = (batch / "plan.json").read_bytes()
+        assert cli_main(["report", str(batch), "--rebuild"]) == 2
+        line = one_line(capsys)
+        assert line.startswith(f"drivermodel: error: {batch / 'plan.json'}: [0].run_id = ")
+        assert "a run id" in line
+        assert tree(tmp_path) == before  # no metrics.json, no summary rebuilt, no report
+        assert not (victim / "metrics.json").exists() and not (batch / "report").exists()
+    twice = [{"run_id": real_run.name, "labels": {}}] * 2
+    (batch / "plan.json").write_text(json.dumps(twice))
+    assert cli_main(["report", str(batch), "--rebuild"]) == 2
+    line = one_line(capsys)
+    assert f"[1].run_id = '{real_run.name}': each run once" in line

@@ -46,7 +46,7 @@ from drivermodel.batch.store import (
 from drivermodel.errors import InputError
 from drivermodel.io import atomic_write_bytes, atomic_write_text, read_bytes, writable_folder
 from drivermodel.scenario import Scenario
-from drivermodel.sim.run_folder import write_failed_run
+from drivermodel.sim.run_folder import RUNS_DIR, write_failed_run
 
 RunFn = Callable[[Scenario, Path], Any]  # (scenario, runs_dir) -> RunResult-like
 
@@ -207,7 +207,7 @@ def _run_locked(
     allowed_failures: int,
     run_fn: RunFn | None,
 ) -> BatchResult:
-    runs_dir = out / "runs"
+    runs_dir = out / RUNS_DIR
     runs_dir.mkdir(parents=True, exist_ok=True)
     clean_stale(runs_dir)
     atomic_write_bytes(out / "batch.toml", batch_text)

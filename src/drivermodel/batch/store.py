@@ -30,6 +30,7 @@ import pandas as pd
 
 from drivermodel.errors import InputError
 from drivermodel.io import atomic_write_bytes
+from drivermodel.sim.run_folder import RUNS_DIR, batch_run_dir, check_run_id
 
 #: statuses of finished runs (a collision is a result, not an error)
 FINISHED = ("ok", "collision")
@@ -38,8 +39,9 @@ FINISHED = ("ok", "collision")
 def run_status(runs_dir: Path, run_id: str) -> str | None:
     """The recorded status of a run, or None if it has no (readable) run folder."""
     try:
-        return json.loads((runs_dir / run_id / "summary.json").read_text()).get("status")
-    except (OSError, ValueError):
+        path = runs_dir / check_run_id(run_id, runs_dir) / "summary.json"
+        return json.loads(path.read_text()).get("status")
+    except (OSError, ValueError, AttributeError):  # AttributeError: not a JSON object
         return None
 
 
@@ -157,7 +159,7 @@ def summary_table(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
     rows = []
     for entry in plan:
         run_id = entry["run_id"]
-        path = out / "runs" / run_id / "summary.json"
+        path = batch_run_dir(out, run_id, out / "plan.json") / "summary.json"
         try:
             raw = json.loads(path.read_text())
         except (OSError, ValueError):
@@ -166,7 +168,8 @@ def summary_table(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
         # the run's own values first; ours where it has none (JSON has no inf: a run's
         # summary may hold null for "never", which our metrics keep as inf)
         summary = _flat(raw | {k: v for k, v in metrics.items() if raw.get(k) is None})
-        rows.append({"run_id": run_id, **summary, **entry["labels"], "run_dir": f"runs/{run_id}"})
+        rel = f"{RUNS_DIR}/{run_id}"
+        rows.append({"run_id": run_id, **summary, **entry["labels"], "run_dir": rel})
     df = pd.DataFrame(rows)
     for col in df.columns:
         # a column mixing numbers and None/str would not round-trip through Parquet
@@ -208,14 +211,22 @@ def read_plan(out: Path) -> list[dict[str, Any]]:
     )
     if not ok:
         raise InputError(path, "", None, "a list of {run_id, labels, overrides} entries")
-    for e in plan:
+    seen: set[str] = set()
+    for i, e in enumerate(plan):
+        check_run_id(e["run_id"], path, f"[{i}].run_id")  # a folder inside runs/, no path
+        if e["run_id"] in seen:
+            accepted = "each run once (a plan written by drivermodel batch)"
+            raise InputError(path, f"[{i}].run_id", e["run_id"], accepted)
+        seen.add(e["run_id"])
         e.setdefault("labels", {})
     return plan
 
 
 def rebuild_summary(out: Path) -> pd.DataFrame:
     """Rebuild ``summary.parquet`` and ``summary.csv`` from ``plan.json`` and the run folders
-    (``drivermodel report --rebuild``), under the batch lock."""
+    (``drivermodel report --rebuild``), under the batch lock; a damaged plan is refused
+    before anything is written."""
+    read_plan(out)
     lock = batch_lock(out)
     try:
         return write_summary(out, read_plan(out))

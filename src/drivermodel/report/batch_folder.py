@@ -1,15 +1,27 @@
 """What the report reads of a batch folder, checked: the summary table and its label axes, the
-batch file's thresholds, and which finished runs' folders are missing or damaged."""
+batch file's thresholds, and which finished runs' folders are missing or damaged.
+
+Every run id the table holds is a plain name and its ``run_dir`` a folder inside the batch
+folder's ``runs/`` (:func:`drivermodel.sim.run_folder.check_run_id`), checked when the table is
+read; the report's readers find a run's folder by :func:`run_folder`, which checks again."""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
 from drivermodel.errors import InputError
 from drivermodel.io import read_toml
 from drivermodel.metrics.thresholds import SafetyThresholds, thresholds_from
+from drivermodel.sim.run_folder import (
+    RUN_ID_RE,
+    RUN_ID_RULE,
+    RUNS_DIR,
+    batch_run_dir,
+    check_run_id,
+)
 from drivermodel.view.data import RUN_FILES
 
 #: the statuses of a run that finished (the runs counted in the rates and measures)
@@ -59,12 +71,40 @@ def read_batch_folder(batch_dir: Path) -> tuple[pd.DataFrame, list[str]]:
     missing = [c for c in ("run_id", "status") if c not in df.columns]
     if missing:
         raise InputError(table, "", None, f"a summary table with columns {missing} ({rebuild})")
+    _check_run_ids(table, df, rebuild)
     axes: list[str] = []
     if (batch_dir / "plan.json").exists():
         from drivermodel.batch.store import read_plan
 
         axes = list(dict.fromkeys(k for e in read_plan(batch_dir) for k in e["labels"]))
     return df, axes
+
+
+def _check_run_ids(table: Path, df: pd.DataFrame, rebuild: str) -> None:
+    """Every run id of the summary table a plain name, every ``run_dir`` a run folder
+    ``runs/<plain name>`` (:func:`~drivermodel.sim.run_folder.check_run_id`): no row names a
+    path outside the batch folder."""
+    dirs = df["run_dir"] if "run_dir" in df.columns else pd.Series(None, index=df.index)
+    for i, (rid, rel) in enumerate(zip(df["run_id"], dirs, strict=True)):
+        try:
+            check_run_id(rid, table, f"run_id (row {i + 1})")
+            run_folder(Path(), rid, rel, table)
+        except InputError as err:
+            raise InputError(table, err.field, err.value, f"{err.accepted}; {rebuild}") from None
+
+
+def run_folder(batch_dir: Path, run_id: Any, run_dir: Any = None, file: Any = None) -> Path:
+    """The folder of a run of a summary table: its ``run_dir`` (``runs/<name>``), else
+    ``runs/<run_id>``; an :class:`InputError` if either names anything but a folder inside the
+    batch folder's ``runs/``. Every reader of the report finds a run's folder here."""
+    if not isinstance(run_dir, str):  # None or NaN: the run's own folder
+        return batch_run_dir(batch_dir, run_id, file)
+    head, _, name = run_dir.partition("/")
+    if head != RUNS_DIR or not RUN_ID_RE.fullmatch(name):
+        source = file if file is not None else batch_dir
+        accepted = f"{RUNS_DIR}/<name>, a run folder inside the batch folder ({RUN_ID_RULE})"
+        raise InputError(source, f"run_dir (run {run_id})", run_dir, accepted)
+    return batch_dir / RUNS_DIR / name
 
 
 def damaged_runs(batch_dir: Path, df: pd.DataFrame) -> dict[str, str]:
@@ -77,8 +117,8 @@ def damaged_runs(batch_dir: Path, df: pd.DataFrame) -> dict[str, str]:
     out: dict[str, str] = {}
     for _, row in finished_runs(df).iterrows():
         rid = str(row["run_id"])
-        rel = row.get("run_dir") if isinstance(row.get("run_dir"), str) else f"runs/{rid}"
-        d = batch_dir / rel
+        d = run_folder(batch_dir, rid, row.get("run_dir"))
+        rel = d.relative_to(batch_dir).as_posix()
         if not d.is_dir():
             out[rid] = f"no folder {rel}"
             continue

@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from drivermodel.report.batch_folder import finished_runs  # noqa: E402
+from drivermodel.report.batch_folder import finished_runs, run_folder  # noqa: E402
 from drivermodel.report.stats import ecdf  # noqa: E402
 
 _STYLES = ("-", "--", ":", "-.")
@@ -188,7 +188,7 @@ def trajectory_figure(
     geometry = None
     plotted = 0
     for (_, row), g in zip(done.iterrows(), labels, strict=True):
-        run = batch_dir / str(row["run_dir"])
+        run = run_folder(batch_dir, row["run_id"], row.get("run_dir"))
         ts = _read(run, "timeseries.parquet", ["x", "y", "phase", "path_s", "lateral_offset"])
         if ts is None:
             continue
@@ -243,7 +243,8 @@ def trajectory_figure(
     if chosen is not None:
         rows = done[done["run_id"] == chosen]
         if len(rows):
-            run = batch_dir / str(rows["run_dir"].iloc[0])
+            first = rows.iloc[0]
+            run = run_folder(batch_dir, first["run_id"], first.get("run_dir"))
             foes = _read(run, "foes.parquet", ["t", "id", "x", "y"])
             ts = _read(run, "timeseries.parquet", ["t", "phase"])
             if foes is not None and ts is not None:

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from drivermodel.report.batch_folder import finished_runs
+from drivermodel.report.batch_folder import finished_runs, run_folder
 from drivermodel.report.critical_gap import (
     HCM_CRITICAL_GAP,
     acceptance_curve,
@@ -30,7 +30,8 @@ def hcm_reference(batch_dir: Path, summary: pd.DataFrame) -> tuple[float, str]:
     done = finished_runs(summary)
     for _, row in done.iterrows():
         try:
-            sc = tomllib.loads((batch_dir / str(row["run_dir"]) / "scenario.toml").read_text())
+            run = run_folder(batch_dir, row["run_id"], row.get("run_dir"))
+            sc = tomllib.loads((run / "scenario.toml").read_text())
         except (OSError, ValueError):
             continue
         variant = sc.get("network", {}).get("variant")

@@ -41,7 +41,7 @@ import pandas as pd
 from drivermodel.metrics.decision import decision_metrics
 from drivermodel.metrics.params import MetricParams
 from drivermodel.metrics.run_metrics import clean_timeseries
-from drivermodel.report.batch_folder import finished_runs
+from drivermodel.report.batch_folder import finished_runs, run_folder
 
 GAP_COLUMNS = ("foe", "kind", "t_start", "t_end", "size", "tta_at_go", "outcome")
 
@@ -140,7 +140,7 @@ def batch_gaps(batch_dir: Path, summary: pd.DataFrame, group_cols: list[str]) ->
     done = finished_runs(summary)
     frames, unreadable = [], 0
     for _, row in done.iterrows():
-        run = Path(batch_dir) / str(row["run_dir"])
+        run = run_folder(Path(batch_dir), row["run_id"], row.get("run_dir"))
         try:
             ts = pd.read_parquet(run / "timeseries.parquet")
             geometry = json.loads((run / "geometry.json").read_text())

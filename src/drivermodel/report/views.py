@@ -17,14 +17,15 @@ import pandas as pd
 
 from drivermodel.errors import InputError
 from drivermodel.report.batch_folder import FINISHED as FINISHED  # re-exported
-from drivermodel.report.batch_folder import finished_runs
+from drivermodel.report.batch_folder import finished_runs, run_folder
+from drivermodel.sim.run_folder import check_run_id
 
 VIEWS_DIR = "views"
 
 
 def view_file(report_dir: Path, run_id: str) -> Path:
-    """Where the report keeps the viewer of a run."""
-    return report_dir / VIEWS_DIR / f"{run_id}.html"
+    """Where the report keeps the viewer of a run (``run_id`` checked: a plain name)."""
+    return report_dir / VIEWS_DIR / f"{check_run_id(run_id, None)}.html"
 
 
 def write_views(batch_dir: Path, df: pd.DataFrame, report_dir: Path) -> dict[str, str]:
@@ -34,7 +35,7 @@ def write_views(batch_dir: Path, df: pd.DataFrame, report_dir: Path) -> dict[str
 
     problems: dict[str, str] = {}
     for row in finished_runs(df).itertuples():
-        run_dir = batch_dir / str(getattr(row, "run_dir", f"runs/{row.run_id}"))
+        run_dir = run_folder(batch_dir, row.run_id, getattr(row, "run_dir", None))
         try:
             write_view(run_dir, view_file(report_dir, str(row.run_id)))
         except InputError as err:

@@ -13,12 +13,15 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import shutil
 import uuid
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+from drivermodel.errors import InputError
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -27,6 +30,36 @@ if TYPE_CHECKING:
 
 TEMP_MARK = ".tmp-"  # in the name of a run folder still being written
 OLD_MARK = ".old-"  # in the name of a replaced run folder being removed
+
+#: a run id, which names its run folder: what ``Scenario.run_id`` makes
+#: (``<name>-s<seed>-<digest>``), a plain file name (no ``/``, never ``.``, ``..`` or hidden)
+RUN_ID_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,199}")
+RUN_ID_RULE = (
+    "a run id as drivermodel batch writes it: a plain name of 1-200 characters "
+    "A-Z a-z 0-9 _ . + -, not starting with . _ + or - (a folder inside runs/)"
+)
+#: the folder of a batch holding its run folders
+RUNS_DIR = "runs"
+
+
+def check_run_id(value: Any, file: str | Path | None, field: str = "run_id") -> str:
+    """``value`` if it is a plain run id (:data:`RUN_ID_RE`), else an :class:`InputError`
+    naming ``file`` and ``field``. Every run id read from a batch folder (its plan, its summary
+    table) passes here before it names a path, so none reaches outside the folder."""
+    if isinstance(value, str) and RUN_ID_RE.fullmatch(value):
+        return value
+    raise InputError(file, field, value, RUN_ID_RULE)
+
+
+def batch_run_dir(
+    batch_dir: str | Path, run_id: Any, file: str | Path | None = None, field: str = "run_id"
+) -> Path:
+    """The run folder of ``run_id`` in a batch folder, ``<batch_dir>/runs/<run_id>``; the id is
+    checked by :func:`check_run_id` (``file``, default the batch folder, names its source)."""
+    batch_dir = Path(batch_dir)
+    return (
+        batch_dir / RUNS_DIR / check_run_id(run_id, file if file is not None else batch_dir, field)
+    )
 
 
 def jsonable(v: Any) -> Any:
