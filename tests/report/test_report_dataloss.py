@@ -175,3 +175,56 @@ def test_a_run_id_in_the_plan_cannot_read_or_write_outside(tmp_path, capsys, rea
     assert cli_main(["report", str(batch), "--rebuild"]) == 2
     line = one_line(capsys)
     assert f"[1].run_id = '{real_run.name}': each run once" in line
+
+
+# ---- values read from a summary are of their kind; one row per run ------------------------
+def test_a_boolean_that_is_text_in_the_summary_table_is_refused(tmp_path, capsys):
+    synthetic_folder(tmp_path)
+    table = tmp_path / "summary.parquet"
+    df = pd.read_parquet(table)
+    df["collision_sumo"] = "no"  # as edited by hand: each would count as a collision
+    df.to_parquet(table, index=False)
+    assert cli_main(["report", str(tmp_path)]) == 2
+    line = one_line(capsys)
+    assert f"{table}: collision_sumo (run r0) = 'no': true or false" in line
+    assert not (tmp_path / "report").exists()
+    df = pd.read_parquet(table)
+    df["collision_sumo"], df["min_pet"] = False, df["min_pet"].astype(str)
+    df.to_parquet(table, index=False)  # text is not a number (it would be left out silently)
+    with pytest.raises(InputError, match=r"min_pet \(run r0\) = '1.0': a number"):
+        build_report(tmp_path)
+
+
+def test_a_boolean_that_is_text_in_a_run_summary_makes_the_run_damaged(tmp_path, capsys):
+    synthetic_folder(tmp_path)
+    for d in (tmp_path / "runs").iterdir():  # complete the run folders the report reads
+        pd.DataFrame({"t": [0.0]}).to_parquet(d / "timeseries.parquet")
+        pd.DataFrame({"t": [0.0]}).to_parquet(d / "foes.parquet")
+        (d / "geometry.json").write_text("{}")
+    path = tmp_path / "runs" / "r2" / "summary.json"
+    summary = json.loads(path.read_text())
+    path.write_text(json.dumps(summary | {"collision_sumo": "no"}))
+    assert cli_main(["report", str(tmp_path), "--rebuild"]) == 0
+    err = capsys.readouterr().err
+    assert "1 finished run folder(s) missing or damaged" in err
+    assert "runs/r2/summary.json: collision_sumo = 'no': true or false" in err
+    df = pd.read_parquet(tmp_path / "summary.parquet").set_index("run_id")
+    assert df.loc["r2", "status"] == "damaged"
+    rates = pd.read_csv(tmp_path / "report" / "rates.csv")
+    conservative = rates.set_index("phenotype").loc["conservative"]  # r0, r2, r4: one group
+    assert conservative["runs"] == 3 and conservative["collision_k"] == 0  # r2 not a collision
+    assert conservative["collision_n"] == 2  # nor counted as finished
+    assert "collision_sumo = &#x27;no&#x27;" in (tmp_path / "report" / "report.html").read_text()
+
+
+def test_duplicate_rows_in_the_summary_table_are_refused(tmp_path, capsys):
+    synthetic_folder(tmp_path)
+    table = tmp_path / "summary.parquet"
+    df = pd.read_parquet(table)
+    pd.concat([df, df.iloc[[3]]], ignore_index=True).to_parquet(table, index=False)
+    assert cli_main(["report", str(tmp_path)]) == 2
+    line = one_line(capsys)
+    assert f"{table}: run_id = 'r3': one row per run (rows [4, 7] are all run 'r3')" in line
+    assert "--rebuild" in line and not (tmp_path / "report").exists()
+    assert cli_main(["report", str(tmp_path), "--rebuild"]) == 0  # the repair it names
+    assert len(pd.read_parquet(table)) == 6

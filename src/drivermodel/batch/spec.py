@@ -29,7 +29,10 @@ whole batch at once with the usual one-line :class:`~drivermodel.errors.InputErr
 
 Paths in overrides (``network.net_file``, ``driver.params.phenotype``) are relative to the base
 scenario, like the paths in it. Axis names are columns of the summary table: the bookkeeping
-and result columns of a run (``RESERVED``, e.g. ``status``, ``run_id``) cannot be axis names.
+and every result field of a run (``RESERVED``, derived from the one list of summary fields,
+``drivermodel.sim.run_folder.SUMMARY_FIELDS``: ``status``, ``run_id``, ``min_pet``,
+``collision_footprint``, ``pet_<zone>``, ...) cannot be axis names; those naming the driver
+(``phenotype``, ``coupling``, ...) can.
 A batch of more than ``MAX_RUNS`` runs (cells x seeds, counted before anything is expanded)
 is refused unless ``allow_large`` (``drivermodel batch --allow-large``), and never more than
 ``MAX_RUNS_LARGE``.
@@ -43,6 +46,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from drivermodel.batch.store import RESERVED as RESERVED  # re-exported
+from drivermodel.batch.store import reserved
 from drivermodel.errors import InputError, unknown_field
 from drivermodel.io import read_toml
 from drivermodel.scenario import NAME_RE, NAME_RULE, Scenario, scenario_from_dict
@@ -53,19 +58,6 @@ _BATCH = {"name", "scenario", "seeds", "n_seeds", "first_seed", "description"}
 #: runs in a batch (cells x seeds) accepted without ``allow_large``, and with it
 MAX_RUNS = 10_000
 MAX_RUNS_LARGE = 1_000_000
-
-#: summary-table columns that a batch axis may not be named (a label would overwrite them):
-#: the store's bookkeeping and the run's own result fields (``drivermodel.sim.run``)
-RESERVED = frozenset(
-    {
-        "run_id", "status", "message", "run_dir", "scenario", "seed", "driver", "network",
-        "end_reason", "sim_time_s", "n_traffic_steps", "went", "t_arrive", "t_go",
-        "wait_time", "decision_time", "accepted_gap_tta", "accepted_gap_distance",
-        "n_rejected_gaps", "collision_sumo", "n_collisions_all", "ego_final_edge",
-        "ego_on_exit_edge", "max_abs_lateral_offset", "ego_length", "ego_width",
-        "timers_s", "loop_wall_time_s", "wall_time_s", "metrics_error",
-    }
-)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -135,13 +127,17 @@ Cell = tuple[dict[str, Any], dict[str, Any], dict[str, str]]
 
 
 def _check_axis(file: Path, where: str, name: str) -> None:
-    if name in RESERVED:
+    """An axis named after a column of the summary table (a run's measure, its bookkeeping)
+    would replace that column's values by its labels: refused (``store.reserved``)."""
+    if reserved(name):
         raise InputError(
             file,
             where,
             name,
-            "an axis name that is not a column of the summary table "
-            f"(reserved: {', '.join(sorted(RESERVED))})",
+            "an axis name that is not a column of the summary table (reserved: every field of "
+            "a run's summary, e.g. status, run_id, min_pet, swing_width, collision_footprint, "
+            "pet_<zone>, see drivermodel.sim.run_folder.SUMMARY_FIELDS; rename the axis, "
+            f"e.g. {name}_level)",
         )
 
 

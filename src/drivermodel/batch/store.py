@@ -30,10 +30,38 @@ import pandas as pd
 
 from drivermodel.errors import InputError
 from drivermodel.io import atomic_write_bytes
-from drivermodel.sim.run_folder import RUNS_DIR, batch_run_dir, check_run_id
+from drivermodel.sim.run_folder import (
+    DAMAGED,
+    LABEL_FIELDS,
+    RUNS_DIR,
+    SUMMARY_FIELDS,
+    batch_run_dir,
+    check_run_id,
+    field_kind,
+    is_kind,
+    wrong_field,
+)
 
 #: statuses of finished runs (a collision is a result, not an error)
 FINISHED = ("ok", "collision")
+
+#: the summary table's own columns beside a run's summary fields
+STORE_FIELDS = ("run_dir", "metrics_error")
+#: the summary-table columns a batch axis may not be named (its label would take their place):
+#: every field of a run's summary (``drivermodel.sim.run_folder.SUMMARY_FIELDS``, and the
+#: ``pet_<zone>`` / ``ego_entered_<zone>`` ones, see :func:`reserved`) except those describing
+#: the driver a run was given (``LABEL_FIELDS``: phenotype, coupling, ...), and the store's own
+RESERVED = frozenset(SUMMARY_FIELDS.keys() - LABEL_FIELDS | set(STORE_FIELDS))
+
+
+def reserved(name: str) -> bool:
+    """Whether a batch axis (a label column of the summary table) may not be called ``name``:
+    a column of :data:`RESERVED`, a per-zone field (``pet_<zone>``), a dotted field of one."""
+    if name in RESERVED:
+        return True
+    if name not in LABEL_FIELDS and field_kind(name) is not None:
+        return True
+    return any(name.startswith(f + ".") for f in RESERVED)
 
 
 def run_status(runs_dir: Path, run_id: str) -> str | None:
@@ -149,12 +177,18 @@ def _flat(summary: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
+#: the fields of a damaged run's summary kept in its row: which run it is, not what it measured
+_IDENTITY = ("scenario", "seed", "driver", "network")
+
+
 def summary_table(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
     """One row per planned run: its labels, then its ``summary.json`` (nested keys dotted) and
     its metrics (see :func:`ensure_metrics`).
 
     Batch labels (e.g. a ``phenotype`` level of the batch) take precedence over a summary
-    field of the same name; runs without a folder yet get status "missing".
+    field of the same name (only the driver's descriptions can be one: ``reserved``); runs
+    without a folder yet get status "missing", runs whose ``summary.json`` holds a value of the
+    wrong kind (``run_folder.wrong_field``) status "damaged" with a message naming it.
     """
     rows = []
     for entry in plan:
@@ -164,6 +198,19 @@ def summary_table(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
             raw = json.loads(path.read_text())
         except (OSError, ValueError):
             raw = {"run_id": run_id, "status": "missing"}
+        if not isinstance(raw, dict):
+            raw = {"run_id": run_id, "status": DAMAGED, "message": f"{path}: not a JSON object"}
+        bad = wrong_field(raw)
+        if bad is not None:  # e.g. collision_sumo = "no": not read as anything
+            field_, value, words = bad
+            message = f"{RUNS_DIR}/{run_id}/summary.json: {field_} = {value!r}: {words}"
+            # what says which run it is stays (its group in the report), nothing it measured
+            known = {
+                k: raw[k]
+                for k in _IDENTITY
+                if k in raw and k != field_ and is_kind(raw[k], SUMMARY_FIELDS[k])
+            }
+            raw = {"run_id": run_id, **known, "status": DAMAGED, "message": message[:500]}
         metrics = ensure_metrics(path.parent, raw)
         # the run's own values first; ours where it has none (JSON has no inf: a run's
         # summary may hold null for "never", which our metrics keep as inf)
@@ -214,6 +261,10 @@ def read_plan(out: Path) -> list[dict[str, Any]]:
     seen: set[str] = set()
     for i, e in enumerate(plan):
         check_run_id(e["run_id"], path, f"[{i}].run_id")  # a folder inside runs/, no path
+        for key in e.get("labels", {}):
+            if reserved(key):
+                accepted = "a label that is not a field of the run's summary"
+                raise InputError(path, f"[{i}].labels", key, accepted)
         if e["run_id"] in seen:
             accepted = "each run once (a plan written by drivermodel batch)"
             raise InputError(path, f"[{i}].run_id", e["run_id"], accepted)

@@ -16,11 +16,16 @@ from drivermodel.errors import InputError
 from drivermodel.io import read_toml
 from drivermodel.metrics.thresholds import SafetyThresholds, thresholds_from
 from drivermodel.sim.run_folder import (
+    DAMAGED,
+    KIND_WORDS,
+    LABEL_FIELDS,
     RUN_ID_RE,
     RUN_ID_RULE,
     RUNS_DIR,
     batch_run_dir,
     check_run_id,
+    field_kind,
+    is_kind,
 )
 from drivermodel.view.data import RUN_FILES
 
@@ -77,13 +82,41 @@ def read_batch_folder(batch_dir: Path) -> tuple[pd.DataFrame, list[str]]:
         from drivermodel.batch.store import read_plan
 
         axes = list(dict.fromkeys(k for e in read_plan(batch_dir) for k in e["labels"]))
+    _check_kinds(table, df, axes, rebuild)
     return df, axes
+
+
+def _check_kinds(table: Path, df: pd.DataFrame, axes: list[str], rebuild: str) -> None:
+    """Every boolean and number column of a run's summary fields holds booleans or numbers
+    (or nothing): ``collision_sumo = "no"`` is not read as true. Label columns (the batch's
+    axes, the driver's descriptions) are the batch's, not checked."""
+    for col in df.columns:
+        kind = field_kind(str(col))
+        if kind not in ("bool", "int", "number") or col in axes or col in LABEL_FIELDS:
+            continue
+        values = df[col]
+        if kind == "bool" and values.dtype == bool:
+            continue
+        numeric = pd.api.types.is_numeric_dtype(values) and values.dtype != bool
+        if kind != "bool" and numeric:
+            continue
+        for rid, v in zip(df["run_id"], values, strict=True):
+            missing = v is None or (not isinstance(v, str | bool) and bool(pd.isna(v)))
+            if not missing and not is_kind(v, kind):
+                words = KIND_WORDS[kind] if kind != "int" else "a number"
+                raise InputError(table, f"{col} (run {rid})", v, f"{words}; {rebuild}")
 
 
 def _check_run_ids(table: Path, df: pd.DataFrame, rebuild: str) -> None:
     """Every run id of the summary table a plain name, every ``run_dir`` a run folder
     ``runs/<plain name>`` (:func:`~drivermodel.sim.run_folder.check_run_id`): no row names a
     path outside the batch folder."""
+    twice = df["run_id"][df["run_id"].duplicated()]
+    if len(twice):
+        rid = twice.iloc[0]
+        rows = [i + 1 for i, r in enumerate(df["run_id"]) if r == rid]
+        accepted = f"one row per run (rows {rows} are all run {rid!r}); {rebuild}"
+        raise InputError(table, "run_id", rid, accepted)
     dirs = df["run_dir"] if "run_dir" in df.columns else pd.Series(None, index=df.index)
     for i, (rid, rel) in enumerate(zip(df["run_id"], dirs, strict=True)):
         try:
@@ -109,12 +142,15 @@ def run_folder(batch_dir: Path, run_id: Any, run_dir: Any = None, file: Any = No
 
 def damaged_runs(batch_dir: Path, df: pd.DataFrame) -> dict[str, str]:
     """run_id -> the problem of each finished run whose folder is missing or has a file that
-    cannot be read (parquet footers and JSON are read; the data are not)."""
+    cannot be read (parquet footers and JSON are read; the data are not), and of each run the
+    batch store recorded as "damaged" (a value of the wrong kind in its ``summary.json``)."""
     import json
 
     import pyarrow.parquet as pq
 
     out: dict[str, str] = {}
+    for _, row in df[df["status"] == DAMAGED].iterrows():  # its summary.json, as the store saw
+        out[str(row["run_id"])] = str(row.get("message") or "summary.json damaged")
     for _, row in finished_runs(df).iterrows():
         rid = str(row["run_id"])
         d = run_folder(batch_dir, rid, row.get("run_dir"))

@@ -62,6 +62,102 @@ def batch_run_dir(
     )
 
 
+#: every field of a run's summary (``summary.json``) and its kind: "text", "int", "number"
+#: (an int or a float; inf = never), "bool", "list" or "table" (nested, dotted in the summary
+#: table); any field may be null (not applicable, or a failed run). The one list of them: the
+#: batch store and the report check what they read against it, and a batch axis may not be
+#: named after one (``drivermodel.batch.store.RESERVED``).
+SUMMARY_FIELDS: dict[str, str] = {
+    # every run (base_summary, failure_summary)
+    "run_id": "text", "scenario": "text", "seed": "int", "driver": "text", "status": "text",
+    "message": "text",
+    # a run that ran (sim.run)
+    "end_reason": "text", "network": "text", "sim_time_s": "number", "n_traffic_steps": "int",
+    "went": "bool", "t_arrive": "number", "t_go": "number", "wait_time": "number",
+    "decision_time": "number", "accepted_gap_tta": "number", "accepted_gap_distance": "number",
+    "n_rejected_gaps": "int", "collision_sumo": "bool", "n_collisions_all": "int",
+    "ego_final_edge": "text", "ego_on_exit_edge": "bool", "max_abs_lateral_offset": "number",
+    "ego_length": "number", "ego_width": "number", "timers_s": "table",
+    "loop_wall_time_s": "number", "wall_time_s": "number",
+    # the driver it was given (the drivers' summary(); see LABEL_FIELDS)
+    "phenotype": "text", "coupling": "text", "critical_gap": "number", "k_couple": "number",
+    "preset": "text", "target_form": "text",
+    # the coupled driver's results
+    "n_qp_fallback": "int", "n_regrips": "int", "time_at_max_intensity": "number",
+    "t_first_conflict": "number", "go_on_first_gap": "bool", "left_turn_muscles": "list",
+    # the measures (metrics.compute_run_metrics; and ZONE_FIELDS per conflict zone)
+    "rejected_gaps": "int", "accepted_gap_yielding": "bool", "went_while_unsafe": "bool",
+    "went_without_priority": "bool", "stall": "bool", "t_turn": "number",
+    "wait_after_turn": "number", "stall_after_turn": "bool", "min_pet": "number",
+    "min_ttc": "number", "max_drac": "number", "collision_footprint": "bool",
+    "t_collision_footprint": "number", "foe_hard_brakes": "int", "foe_min_accel": "number",
+    "went_into_conflict": "bool", "swing_width": "number", "swing_out": "number",
+    "swing_in": "number", "opposing_encroachment": "number", "opposing_time": "number",
+    "offroad_distance": "number", "offroad_time": "number", "turn_duration": "number",
+    "peak_lat_acc": "number", "peak_lat_jerk": "number", "peak_wheel_rate": "number",
+    "muscle_effort": "number", "peak_activation": "number", "time_saturated": "number",
+}  # fmt: skip
+#: the summary fields of each conflict zone, ``<prefix><zone id>``, and their kinds
+ZONE_FIELDS: dict[str, str] = {"pet_": "number", "ego_entered_": "bool"}
+#: the status the batch store gives a run whose summary holds a value of the wrong kind
+#: (:func:`wrong_field`): neither finished nor failed, listed as damaged by the report
+DAMAGED = "damaged"
+#: the fields that describe the driver a run was given rather than what it did: a batch axis
+#: of that name (``[levels.phenotype]``, a grid of ``driver.params.critical_gap``) labels the
+#: same thing, and its label takes their place in the summary table
+LABEL_FIELDS = frozenset({"phenotype", "coupling", "critical_gap", "k_couple", "preset",
+                          "target_form"})  # fmt: skip
+
+
+def field_kind(name: str) -> str | None:
+    """The kind of a summary field (dotted ``a.b`` of a "table" field: "number"), else None."""
+    if name in SUMMARY_FIELDS:
+        return SUMMARY_FIELDS[name]
+    for prefix, kind in ZONE_FIELDS.items():
+        if name.startswith(prefix) and len(name) > len(prefix):
+            return kind
+    head, dot, _ = name.partition(".")
+    if dot and SUMMARY_FIELDS.get(head) == "table":
+        return "number"
+    return None
+
+
+def is_kind(value: Any, kind: str) -> bool:
+    """Whether ``value`` is of a summary field's ``kind`` (None, missing, always is)."""
+    if value is None:
+        return True
+    if kind == "bool":
+        return isinstance(value, bool | np.bool_)
+    if kind == "int":
+        return isinstance(value, int | np.integer) and not isinstance(value, bool | np.bool_)
+    if kind == "number":
+        ok = isinstance(value, int | float | np.integer | np.floating)
+        return ok and not isinstance(value, bool | np.bool_)
+    if kind == "text":
+        return isinstance(value, str)
+    return True  # list, table: as the run wrote them
+
+
+#: what a value of each kind must be, in words
+KIND_WORDS = {"bool": "true or false", "int": "a whole number", "number": "a number",
+              "text": "a string"}  # fmt: skip
+
+
+def wrong_field(summary: dict[str, Any]) -> tuple[str, Any, str] | None:
+    """The first field of a run's summary whose value is not of its kind (a boolean that is
+    a string, a number that is text, ...): (field, value, what it must be); None if all are.
+    Nested tables are checked dotted; fields not in :data:`SUMMARY_FIELDS` are not checked."""
+    for name, value in summary.items():
+        kind = field_kind(name)
+        if kind == "table" and isinstance(value, dict):
+            bad = wrong_field({f"{name}.{k}": v for k, v in value.items()})
+            if bad is not None:
+                return bad
+        elif kind is not None and kind in KIND_WORDS and not is_kind(value, kind):
+            return name, value, KIND_WORDS[kind]
+    return None
+
+
 def jsonable(v: Any) -> Any:
     """``v`` with numpy scalars as Python ones and NaN as None (inf stays: JSON "Infinity")."""
     if isinstance(v, float | np.floating):
