@@ -24,9 +24,7 @@ import re
 import shutil
 import uuid
 from pathlib import Path
-from typing import Any
-
-import pandas as pd
+from typing import TYPE_CHECKING, Any
 
 from drivermodel.errors import InputError
 from drivermodel.io import atomic_write_bytes
@@ -41,6 +39,9 @@ from drivermodel.sim.run_folder import (
     is_kind,
     wrong_field,
 )
+
+if TYPE_CHECKING:  # pandas is imported where a table is made (batch files load without it)
+    import pandas as pd
 
 #: statuses of finished runs (a collision is a result, not an error)
 FINISHED = ("ok", "collision")
@@ -217,6 +218,8 @@ def summary_table(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
         summary = _flat(raw | {k: v for k, v in metrics.items() if raw.get(k) is None})
         rel = f"{RUNS_DIR}/{run_id}"
         rows.append({"run_id": run_id, **summary, **entry["labels"], "run_dir": rel})
+    import pandas as pd
+
     df = pd.DataFrame(rows)
     for col in df.columns:
         # a column mixing numbers and None/str would not round-trip through Parquet
