@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from _support import REPO
-from drivermodel.batch import load_batch
+from drivermodel.batch import load_batch, run_batch
 from drivermodel.batch.spec import RESERVED
 from drivermodel.batch.store import _flat, reserved
 from drivermodel.cli import main as cli_main
@@ -129,3 +129,40 @@ def test_reserved_covers_every_field_of_a_real_coupled_run(tmp_path):
     _check_covers(summary)
     # the two drivers' summaries together are the whole list (no field listed that no run has)
     assert set(SUMMARY_FIELDS) - set(summary) <= {"critical_gap"}
+
+
+# ---- one batch per folder -----------------------------------------------------------------
+def never(scenario, runs_dir):  # pragma: no cover - every run of these batches is finished
+    raise AssertionError("ran")
+
+
+def finished_batch(tmp_path: Path) -> tuple[Path, Path]:
+    """A batch file of one run and its folder, the run finished (as after a whole batch)."""
+    path = batch_file(tmp_path, "seeds = [1]\n", "first.toml")
+    batch = load_batch(path)
+    out = tmp_path / "out"
+    run = out / "runs" / batch.runs[0].run_id
+    run.mkdir(parents=True)
+    (run / "summary.json").write_text(json.dumps({"status": "ok", "swing_width": 0.1}))
+    run_batch(batch, out, progress=False, run_fn=never)
+    assert {"batch.toml", "plan.json", "summary.parquet"} <= {p.name for p in out.iterdir()}
+    return path, out
+
+
+def test_a_second_batch_file_on_a_finished_batch_s_folder_is_refused(tmp_path, capsys):
+    first, out = finished_batch(tmp_path)
+    before = tree(out)
+    second = batch_file(tmp_path, "seeds = [2]\n", "second.toml")
+    assert cli_main(["batch", str(second), "--out", str(out), "--no-progress"]) == 2
+    line = one_line(capsys)
+    assert f": --out = '{out}': a new folder, or this batch's own folder to resume it" in line
+    assert "holds another batch: its plan.json lists other runs, e.g. allway_stop-s1-" in line
+    assert "give another --out" in line and "resume that batch" in line
+    assert tree(out) == before  # its plan, summary, batch copy and runs as they were
+    # the same batch file resumes it, as before: nothing to run
+    assert cli_main(["batch", str(first), "--out", str(out), "--no-progress"]) == 0
+    assert "1 runs, 0 run now, 1 skipped" in capsys.readouterr().out
+    # a folder with another batch file and no plan (the plan was never written) is refused too
+    (out / "plan.json").unlink()
+    assert cli_main(["batch", str(second), "--out", str(out), "--no-progress"]) == 2
+    assert "its batch.toml is another batch file" in one_line(capsys)

@@ -15,8 +15,11 @@ batch.
 One batch writes a folder at a time: :func:`run_batch` holds the folder's lock
 (:func:`drivermodel.batch.store.batch_lock`) from before its first write to after its summary,
 and a second batch on the same folder is refused (exit 2) rather than running runs twice or
-deleting the first's temporary folders. Nothing is written before the output folder, the
-lock and (with ``scheduler``) the scheduler's address have been checked.
+deleting the first's temporary folders. A folder holds one batch: a batch on a folder that
+holds another (its ``plan.json`` lists other runs) is refused too, before anything is written
+(:func:`drivermodel.batch.store.check_same_batch`); the same batch file resumes it. Nothing is
+written before the output folder, the lock and (with ``scheduler``) the scheduler's address
+have been checked.
 """
 
 from __future__ import annotations
@@ -38,6 +41,7 @@ from drivermodel.batch.spec import Batch
 from drivermodel.batch.store import (
     FINISHED,
     batch_lock,
+    check_same_batch,
     clean_stale,
     ensure_metrics,
     run_status,
@@ -179,6 +183,8 @@ def run_batch(
         check_scheduler(scheduler)
     batch_text = read_bytes(batch.file, "batch file")
     existed = out.exists()
+    if existed and out.is_dir():  # another batch's folder: refused before anything is written
+        check_same_batch(out, plan_entries(batch), batch_text)
     writable_folder(out)
     try:
         lock = batch_lock(out)
@@ -207,11 +213,12 @@ def _run_locked(
     allowed_failures: int,
     run_fn: RunFn | None,
 ) -> BatchResult:
+    plan = plan_entries(batch)
+    check_same_batch(out, plan, batch_text)  # again, under the lock: no batch started since
     runs_dir = out / RUNS_DIR
     runs_dir.mkdir(parents=True, exist_ok=True)
     clean_stale(runs_dir)
     atomic_write_bytes(out / "batch.toml", batch_text)
-    plan = plan_entries(batch)
     atomic_write_text(out / "plan.json", json.dumps(plan, indent=1, default=str))
 
     todo, skipped = [], []

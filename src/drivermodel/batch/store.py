@@ -276,6 +276,33 @@ def read_plan(out: Path) -> list[dict[str, Any]]:
     return plan
 
 
+def check_same_batch(out: Path, plan: list[dict[str, Any]], batch_text: bytes) -> None:
+    """An :class:`InputError` on ``--out`` if ``out`` holds another batch than ``plan`` (its
+    ``plan.json`` lists other runs, or without a plan its ``batch.toml`` is another file): a
+    folder holds one batch, which the same batch file resumes. Reads only."""
+    why = None
+    if (out / "plan.json").exists():
+        old = read_plan(out)
+        if old != json.loads(json.dumps(plan, default=str)):
+            ours = {e["run_id"] for e in plan}
+            other = next((e["run_id"] for e in old if e["run_id"] not in ours), None)
+            why = f"its plan.json lists other runs{f', e.g. {other}' if other else ''}"
+    elif (out / "batch.toml").exists():
+        from drivermodel.io import read_bytes
+
+        if read_bytes(out / "batch.toml", "batch file") != batch_text:
+            why = "its batch.toml is another batch file"
+    if why is not None:
+        raise InputError(
+            None,
+            "--out",
+            str(out),
+            f"a new folder, or this batch's own folder to resume it ({out} holds another "
+            f"batch: {why}; give another --out, or resume that batch with the batch file that "
+            f"wrote it, copied to {out / 'batch.toml'})",
+        )
+
+
 def rebuild_summary(out: Path) -> pd.DataFrame:
     """Rebuild ``summary.parquet`` and ``summary.csv`` from ``plan.json`` and the run folders
     (``drivermodel report --rebuild``), under the batch lock; a damaged plan is refused

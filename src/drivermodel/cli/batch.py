@@ -2,6 +2,8 @@
 
 Finished runs in ``--out`` are skipped, so rerunning an interrupted batch runs only the rest;
 ``--retry-failed`` also reruns the failed ones. Exit code 1 if any run of the batch failed.
+A folder holds one batch: a batch file whose runs differ from those of the batch already in
+``--out`` is refused (exit 2) before anything is written; give another ``--out``.
 """
 
 from __future__ import annotations
@@ -20,7 +22,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         "--scheduler", default=None, help="address of an existing Dask scheduler (tcp://host:port)"
     )
     p.add_argument(
-        "--out", type=Path, default=None, help="output folder (default: results/<batch name>)"
+        "--out",
+        type=Path,
+        default=None,
+        help="output folder (default: results/<batch name>); one batch per folder: the same batch "
+        "file resumes it, another is refused",
     )
     p.add_argument("--retry-failed", action="store_true", help="rerun runs recorded as failed")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
