@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from drivermodel.errors import InputError
@@ -101,7 +102,7 @@ def _check_kinds(table: Path, df: pd.DataFrame, axes: list[str], rebuild: str) -
         if kind != "bool" and numeric:
             continue
         for rid, v in zip(df["run_id"], values, strict=True):
-            missing = v is None or (not isinstance(v, str | bool) and bool(pd.isna(v)))
+            missing = v is None or v is pd.NA or (isinstance(v, float | np.floating) and v != v)
             if not missing and not is_kind(v, kind):
                 words = KIND_WORDS[kind] if kind != "int" else "a number"
                 raise InputError(table, f"{col} (run {rid})", v, f"{words}; {rebuild}")
