@@ -24,22 +24,53 @@ import re
 import shutil
 import uuid
 from pathlib import Path
-from typing import Any
-
-import pandas as pd
+from typing import TYPE_CHECKING, Any
 
 from drivermodel.errors import InputError
 from drivermodel.io import atomic_write_bytes
+from drivermodel.sim.run_folder import (
+    DAMAGED,
+    LABEL_FIELDS,
+    RUNS_DIR,
+    SUMMARY_FIELDS,
+    batch_run_dir,
+    check_run_id,
+    field_kind,
+    is_kind,
+    wrong_field,
+)
+
+if TYPE_CHECKING:  # pandas is imported where a table is made (batch files load without it)
+    import pandas as pd
 
 #: statuses of finished runs (a collision is a result, not an error)
 FINISHED = ("ok", "collision")
+
+#: the summary table's own columns beside a run's summary fields
+STORE_FIELDS = ("run_dir", "metrics_error")
+#: the summary-table columns a batch axis may not be named (its label would take their place):
+#: every field of a run's summary (``drivermodel.sim.run_folder.SUMMARY_FIELDS``, and the
+#: ``pet_<zone>`` / ``ego_entered_<zone>`` ones, see :func:`reserved`) except those describing
+#: the driver a run was given (``LABEL_FIELDS``: phenotype, coupling, ...), and the store's own
+RESERVED = frozenset(SUMMARY_FIELDS.keys() - LABEL_FIELDS | set(STORE_FIELDS))
+
+
+def reserved(name: str) -> bool:
+    """Whether a batch axis (a label column of the summary table) may not be called ``name``:
+    a column of :data:`RESERVED`, a per-zone field (``pet_<zone>``), a dotted field of one."""
+    if name in RESERVED:
+        return True
+    if name not in LABEL_FIELDS and field_kind(name) is not None:
+        return True
+    return any(name.startswith(f + ".") for f in RESERVED)
 
 
 def run_status(runs_dir: Path, run_id: str) -> str | None:
     """The recorded status of a run, or None if it has no (readable) run folder."""
     try:
-        return json.loads((runs_dir / run_id / "summary.json").read_text()).get("status")
-    except (OSError, ValueError):
+        path = runs_dir / check_run_id(run_id, runs_dir) / "summary.json"
+        return json.loads(path.read_text()).get("status")
+    except (OSError, ValueError, AttributeError):  # AttributeError: not a JSON object
         return None
 
 
@@ -147,26 +178,48 @@ def _flat(summary: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
+#: the fields of a damaged run's summary kept in its row: which run it is, not what it measured
+_IDENTITY = ("scenario", "seed", "driver", "network")
+
+
 def summary_table(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
     """One row per planned run: its labels, then its ``summary.json`` (nested keys dotted) and
     its metrics (see :func:`ensure_metrics`).
 
     Batch labels (e.g. a ``phenotype`` level of the batch) take precedence over a summary
-    field of the same name; runs without a folder yet get status "missing".
+    field of the same name (only the driver's descriptions can be one: ``reserved``); runs
+    without a folder yet get status "missing", runs whose ``summary.json`` holds a value of the
+    wrong kind (``run_folder.wrong_field``) status "damaged" with a message naming it.
     """
     rows = []
     for entry in plan:
         run_id = entry["run_id"]
-        path = out / "runs" / run_id / "summary.json"
+        path = batch_run_dir(out, run_id, out / "plan.json") / "summary.json"
         try:
             raw = json.loads(path.read_text())
         except (OSError, ValueError):
             raw = {"run_id": run_id, "status": "missing"}
+        if not isinstance(raw, dict):
+            raw = {"run_id": run_id, "status": DAMAGED, "message": f"{path}: not a JSON object"}
+        bad = wrong_field(raw)
+        if bad is not None:  # e.g. collision_sumo = "no": not read as anything
+            field_, value, words = bad
+            message = f"{RUNS_DIR}/{run_id}/summary.json: {field_} = {value!r}: {words}"
+            # what says which run it is stays (its group in the report), nothing it measured
+            known = {
+                k: raw[k]
+                for k in _IDENTITY
+                if k in raw and k != field_ and is_kind(raw[k], SUMMARY_FIELDS[k])
+            }
+            raw = {"run_id": run_id, **known, "status": DAMAGED, "message": message[:500]}
         metrics = ensure_metrics(path.parent, raw)
         # the run's own values first; ours where it has none (JSON has no inf: a run's
         # summary may hold null for "never", which our metrics keep as inf)
         summary = _flat(raw | {k: v for k, v in metrics.items() if raw.get(k) is None})
-        rows.append({"run_id": run_id, **summary, **entry["labels"], "run_dir": f"runs/{run_id}"})
+        rel = f"{RUNS_DIR}/{run_id}"
+        rows.append({"run_id": run_id, **summary, **entry["labels"], "run_dir": rel})
+    import pandas as pd
+
     df = pd.DataFrame(rows)
     for col in df.columns:
         # a column mixing numbers and None/str would not round-trip through Parquet
@@ -208,14 +261,53 @@ def read_plan(out: Path) -> list[dict[str, Any]]:
     )
     if not ok:
         raise InputError(path, "", None, "a list of {run_id, labels, overrides} entries")
-    for e in plan:
+    seen: set[str] = set()
+    for i, e in enumerate(plan):
+        check_run_id(e["run_id"], path, f"[{i}].run_id")  # a folder inside runs/, no path
+        for key in e.get("labels", {}):
+            if reserved(key):
+                accepted = "a label that is not a field of the run's summary"
+                raise InputError(path, f"[{i}].labels", key, accepted)
+        if e["run_id"] in seen:
+            accepted = "each run once (a plan written by drivermodel batch)"
+            raise InputError(path, f"[{i}].run_id", e["run_id"], accepted)
+        seen.add(e["run_id"])
         e.setdefault("labels", {})
     return plan
 
 
+def check_same_batch(out: Path, plan: list[dict[str, Any]], batch_text: bytes) -> None:
+    """An :class:`InputError` on ``--out`` if ``out`` holds another batch than ``plan`` (its
+    ``plan.json`` lists other runs, or without a plan its ``batch.toml`` is another file): a
+    folder holds one batch, which the same batch file resumes. Reads only."""
+    why = None
+    if (out / "plan.json").exists():
+        old = read_plan(out)
+        if old != json.loads(json.dumps(plan, default=str)):
+            ours = {e["run_id"] for e in plan}
+            other = next((e["run_id"] for e in old if e["run_id"] not in ours), None)
+            why = f"its plan.json lists other runs{f', e.g. {other}' if other else ''}"
+    elif (out / "batch.toml").exists():
+        from drivermodel.io import read_bytes
+
+        if read_bytes(out / "batch.toml", "batch file") != batch_text:
+            why = "its batch.toml is another batch file"
+    if why is not None:
+        raise InputError(
+            None,
+            "--out",
+            str(out),
+            f"a new folder, or this batch's own folder to resume it ({out} holds another "
+            f"batch: {why}; give another --out, or resume that batch with the batch file that "
+            f"wrote it, copied to {out / 'batch.toml'})",
+        )
+
+
 def rebuild_summary(out: Path) -> pd.DataFrame:
     """Rebuild ``summary.parquet`` and ``summary.csv`` from ``plan.json`` and the run folders
-    (``drivermodel report --rebuild``), under the batch lock."""
+    (``drivermodel report --rebuild``), under the batch lock; a damaged plan is refused
+    before anything is written."""
+    read_plan(out)
     lock = batch_lock(out)
     try:
         return write_summary(out, read_plan(out))

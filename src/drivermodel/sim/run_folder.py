@@ -13,12 +13,15 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import shutil
 import uuid
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+from drivermodel.errors import InputError
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -27,6 +30,132 @@ if TYPE_CHECKING:
 
 TEMP_MARK = ".tmp-"  # in the name of a run folder still being written
 OLD_MARK = ".old-"  # in the name of a replaced run folder being removed
+
+#: a run id, which names its run folder: what ``Scenario.run_id`` makes
+#: (``<name>-s<seed>-<digest>``), a plain file name (no ``/``, never ``.``, ``..`` or hidden)
+RUN_ID_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,199}")
+RUN_ID_RULE = (
+    "a run id as drivermodel batch writes it: a plain name of 1-200 characters "
+    "A-Z a-z 0-9 _ . + -, not starting with . _ + or - (a folder inside runs/)"
+)
+#: the folder of a batch holding its run folders
+RUNS_DIR = "runs"
+
+
+def check_run_id(value: Any, file: str | Path | None, field: str = "run_id") -> str:
+    """``value`` if it is a plain run id (:data:`RUN_ID_RE`), else an :class:`InputError`
+    naming ``file`` and ``field``. Every run id read from a batch folder (its plan, its summary
+    table) passes here before it names a path, so none reaches outside the folder."""
+    if isinstance(value, str) and RUN_ID_RE.fullmatch(value):
+        return value
+    raise InputError(file, field, value, RUN_ID_RULE)
+
+
+def batch_run_dir(
+    batch_dir: str | Path, run_id: Any, file: str | Path | None = None, field: str = "run_id"
+) -> Path:
+    """The run folder of ``run_id`` in a batch folder, ``<batch_dir>/runs/<run_id>``; the id is
+    checked by :func:`check_run_id` (``file``, default the batch folder, names its source)."""
+    batch_dir = Path(batch_dir)
+    return (
+        batch_dir / RUNS_DIR / check_run_id(run_id, file if file is not None else batch_dir, field)
+    )
+
+
+#: every field of a run's summary (``summary.json``) and its kind: "text", "int", "number"
+#: (an int or a float; inf = never), "bool", "list" or "table" (nested, dotted in the summary
+#: table); any field may be null (not applicable, or a failed run). The one list of them: the
+#: batch store and the report check what they read against it, and a batch axis may not be
+#: named after one (``drivermodel.batch.store.RESERVED``).
+SUMMARY_FIELDS: dict[str, str] = {
+    # every run (base_summary, failure_summary)
+    "run_id": "text", "scenario": "text", "seed": "int", "driver": "text", "status": "text",
+    "message": "text",
+    # a run that ran (sim.run)
+    "end_reason": "text", "network": "text", "sim_time_s": "number", "n_traffic_steps": "int",
+    "went": "bool", "t_arrive": "number", "t_go": "number", "wait_time": "number",
+    "decision_time": "number", "accepted_gap_tta": "number", "accepted_gap_distance": "number",
+    "n_rejected_gaps": "int", "collision_sumo": "bool", "n_collisions_all": "int",
+    "ego_final_edge": "text", "ego_on_exit_edge": "bool", "max_abs_lateral_offset": "number",
+    "ego_length": "number", "ego_width": "number", "timers_s": "table",
+    "loop_wall_time_s": "number", "wall_time_s": "number",
+    # the driver it was given (the drivers' summary(); see LABEL_FIELDS)
+    "phenotype": "text", "coupling": "text", "critical_gap": "number", "k_couple": "number",
+    "preset": "text", "target_form": "text",
+    # the coupled driver's results
+    "n_qp_fallback": "int", "n_regrips": "int", "time_at_max_intensity": "number",
+    "t_first_conflict": "number", "go_on_first_gap": "bool", "left_turn_muscles": "list",
+    # the measures (metrics.compute_run_metrics; and ZONE_FIELDS per conflict zone)
+    "rejected_gaps": "int", "accepted_gap_yielding": "bool", "went_while_unsafe": "bool",
+    "went_without_priority": "bool", "stall": "bool", "t_turn": "number",
+    "wait_after_turn": "number", "stall_after_turn": "bool", "min_pet": "number",
+    "min_ttc": "number", "max_drac": "number", "collision_footprint": "bool",
+    "t_collision_footprint": "number", "foe_hard_brakes": "int", "foe_min_accel": "number",
+    "went_into_conflict": "bool", "swing_width": "number", "swing_out": "number",
+    "swing_in": "number", "opposing_encroachment": "number", "opposing_time": "number",
+    "offroad_distance": "number", "offroad_time": "number", "turn_duration": "number",
+    "peak_lat_acc": "number", "peak_lat_jerk": "number", "peak_wheel_rate": "number",
+    "muscle_effort": "number", "peak_activation": "number", "time_saturated": "number",
+}  # fmt: skip
+#: the summary fields of each conflict zone, ``<prefix><zone id>``, and their kinds
+ZONE_FIELDS: dict[str, str] = {"pet_": "number", "ego_entered_": "bool"}
+#: the status the batch store gives a run whose summary holds a value of the wrong kind
+#: (:func:`wrong_field`): neither finished nor failed, listed as damaged by the report
+DAMAGED = "damaged"
+#: the fields that describe the driver a run was given rather than what it did: a batch axis
+#: of that name (``[levels.phenotype]``, a grid of ``driver.params.critical_gap``) labels the
+#: same thing, and its label takes their place in the summary table
+LABEL_FIELDS = frozenset({"phenotype", "coupling", "critical_gap", "k_couple", "preset",
+                          "target_form"})  # fmt: skip
+
+
+def field_kind(name: str) -> str | None:
+    """The kind of a summary field (dotted ``a.b`` of a "table" field: "number"), else None."""
+    if name in SUMMARY_FIELDS:
+        return SUMMARY_FIELDS[name]
+    for prefix, kind in ZONE_FIELDS.items():
+        if name.startswith(prefix) and len(name) > len(prefix):
+            return kind
+    head, dot, _ = name.partition(".")
+    if dot and SUMMARY_FIELDS.get(head) == "table":
+        return "number"
+    return None
+
+
+def is_kind(value: Any, kind: str) -> bool:
+    """Whether ``value`` is of a summary field's ``kind`` (None, missing, always is)."""
+    if value is None:
+        return True
+    if kind == "bool":
+        return isinstance(value, bool | np.bool_)
+    if kind == "int":
+        return isinstance(value, int | np.integer) and not isinstance(value, bool | np.bool_)
+    if kind == "number":
+        ok = isinstance(value, int | float | np.integer | np.floating)
+        return ok and not isinstance(value, bool | np.bool_)
+    if kind == "text":
+        return isinstance(value, str)
+    return True  # list, table: as the run wrote them
+
+
+#: what a value of each kind must be, in words
+KIND_WORDS = {"bool": "true or false", "int": "a whole number", "number": "a number",
+              "text": "a string"}  # fmt: skip
+
+
+def wrong_field(summary: dict[str, Any]) -> tuple[str, Any, str] | None:
+    """The first field of a run's summary whose value is not of its kind (a boolean that is
+    a string, a number that is text, ...): (field, value, what it must be); None if all are.
+    Nested tables are checked dotted; fields not in :data:`SUMMARY_FIELDS` are not checked."""
+    for name, value in summary.items():
+        kind = field_kind(name)
+        if kind == "table" and isinstance(value, dict):
+            bad = wrong_field({f"{name}.{k}": v for k, v in value.items()})
+            if bad is not None:
+                return bad
+        elif kind is not None and kind in KIND_WORDS and not is_kind(value, kind):
+            return name, value, KIND_WORDS[kind]
+    return None
 
 
 def jsonable(v: Any) -> Any:
