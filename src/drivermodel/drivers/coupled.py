@@ -81,6 +81,8 @@ from drivermodel.drivers.approach import Approach, judge_gap
 from drivermodel.drivers.base import DriverContext
 from drivermodel.drivers.coupled_params import CoupledParams
 from drivermodel.drivers.fused_steps import body_vehicle_steps
+from drivermodel.drivers.qp_spells import COLUMNS as SPELL_COLUMNS
+from drivermodel.drivers.qp_spells import FallbackSpells
 from drivermodel.drivers.steering_preview import CurvaturePreview
 from drivermodel.errors import InputError
 from drivermodel.polyline import Polyline
@@ -137,6 +139,7 @@ class CoupledDriver:
             "q_des_shoulder",
             "q_des_elbow",
             "qp_fallback",
+            *SPELL_COLUMNS,
             *(f"act_{n}" for n in names),
             *self._grip_columns(),
         )
@@ -152,6 +155,7 @@ class CoupledDriver:
         self.coupling_drift = 0.0
         self.wheel_target = 0.0
         self.n_fallback = 0
+        self._spells = FallbackSpells(ctx.control_step * self._n_arm)  # for control_lost
         self._b_go: float | None = None  # [-] the decision bound at the go (latched)
         self.x_rel = 0.0  # [-] decision variable in go_reference units
         self._evidence = GapEvidence(math.inf, math.inf)
@@ -288,6 +292,7 @@ class CoupledDriver:
             self.body.set_joint_target(self.body.posture_for_wheel(self.wheel_target)[RIGHT])
         if self._i_arm % self._n_arm == 0:  # the arm's controller at its own rate
             self.body.control(self._sat)
+            self._spells.solved(t, self.body.qp_fallback)
             if self.body.qp_fallback:
                 self.n_fallback += 1
         self._i_arm += 1
@@ -372,6 +377,7 @@ class CoupledDriver:
             "q_des_elbow": float(q_des[RIGHT, ELBOW]),
             "qp_fallback": b.qp_fallback,
         }
+        row["qp_fallback_spell"], row["qp_fallback_spell_start"] = self._spells.sample()
         row.update(zip(self._act_columns, b.activations.tolist(), strict=True))
         tags = ("r", "l")[: b.n_arms]
         for t, state, rim in zip(tags, b.grip_states, b.hand_rim_angles(), strict=True):

@@ -75,13 +75,13 @@ def manoeuvre_metrics(
     opposing = [lane for lane in geometry.get("opposing_lanes") or [] if lane in lanes]
     if opposing and len(corners):
         sub = {lane: lanes[lane] for lane in opposing}
-        depth = _lane_depths_per_corner(corners, sub, widths, p).max(-1)
+        depth = lane_depths_per_corner(corners, sub, widths, p).max(-1)
         out["opposing_encroachment"] = float(max(0.0, depth.max()))
         out["opposing_time"] = float(dur[moved][depth > 0].sum())
     else:
         out["opposing_encroachment"] = out["opposing_time"] = np.nan
     if lanes and len(corners):
-        beyond = -_lane_depths_per_corner(corners, lanes, widths, p)
+        beyond = -lane_depths_per_corner(corners, lanes, widths, p)
         if geometry.get("junction_polygon"):
             inside = points_in_polygon(corners, np.asarray(geometry["junction_polygon"], float))
             beyond = np.where(inside, -np.inf, beyond)
@@ -110,7 +110,7 @@ def manoeuvre_metrics(
     return out
 
 
-def _lane_depths_per_corner(
+def lane_depths_per_corner(
     corners: np.ndarray, lanes: dict, widths: dict, p: MetricParams
 ) -> np.ndarray:
     """Per corner, the largest penetration [m] into any lane (negative: that far off all lanes)."""

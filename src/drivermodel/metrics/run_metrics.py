@@ -2,9 +2,9 @@
 
 Pure: it reads only the data frames and the geometry it is given (no SUMO, no files), so the
 time loop can call it at the end of a run and analysis can call it again on stored runs.
-The definitions are in the docstrings of :mod:`.decision`, :mod:`.conflict` and
-:mod:`.manoeuvre`; ``went_into_conflict`` = went and (min PET < ``pet_critical`` or a
-footprint collision).
+The definitions are in the docstrings of :mod:`.decision`, :mod:`.conflict`,
+:mod:`.manoeuvre` and :mod:`.control` (``control_lost``); ``went_into_conflict`` = went and
+(min PET < ``pet_critical`` or a footprint collision).
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.metrics.conflict import FoeConflict, foe_conflict, occupancy
+from drivermodel.metrics.control import control_lost_metrics
 from drivermodel.metrics.decision import decision_metrics
 from drivermodel.metrics.manoeuvre import manoeuvre_metrics
 from drivermodel.metrics.params import MetricParams
@@ -139,6 +140,7 @@ def compute_run_metrics(
         out["went"] and (out["min_pet"] < p.pet_critical or out["collision_footprint"])
     )
     out |= manoeuvre_metrics(ts, ego, geometry, p)
+    out |= control_lost_metrics(ts, ego, geometry, ego_width, p)
     return out
 
 

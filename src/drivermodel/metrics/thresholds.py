@@ -29,6 +29,36 @@ SUMO_SSM_PET = 2.0  # [s]
 
 
 @dataclass(frozen=True)
+class ControlLostThresholds:
+    """When a run has lost the car (``control_lost``, :mod:`drivermodel.metrics.control`).
+
+    The criteria are issue 23's ("leaves its lane by more than 1 m, leaves the road, or the
+    activation QP is infeasible for more than 0.1 s"); a run crosses one when its measure is
+    strictly beyond the value. They are applied when a run's metrics are computed, not by the
+    report, which counts the runs that crossed one apart from the phenotype risk rates.
+    """
+
+    # out of its lane by more than 1 m: the car's side beyond its lane's edge. Inside its lane
+    # a 1.8 m car in a 3.2 m lane has 0.7 m of offset either way (issue 23's in-lane test); a
+    # wide or fast turn may use the whole lane, but 1 m beyond its edge more than half the
+    # car's width (0.9 m) is in the next lane or off the road: not a turn a driver in control
+    # of the car makes
+    lane_excess: float = 1.0  # [m]
+    # leaves the road: a footprint corner beyond the road's edge (the union of the lanes,
+    # centreline +- half width, and the junction's outline). A roadway departure begins when
+    # the vehicle "leaves the traveled way" (FHWA's definition of a roadway departure crash),
+    # so any distance counts. The road's edge is SUMO's lane polyline +- half its width; runs
+    # that kept the car measured 0.0 m (2026-12-25, seed 1: allway_stop.toml's baseline,
+    # coupled_twoway.toml neutral and conservative, coupled_allway.toml neutral)
+    offroad: float = 0.0  # [m]
+    # the activation QP infeasible without a break for more than 0.1 s: ten 10 ms arm control
+    # periods, longer than the muscles' activation and deactivation time constants (Arm26:
+    # 0.01 / 0.04 s), so the torque shortfall has had time to act on the wheel; issue 23's
+    # value (a spell of this length is 10 solves: not lost; 11: lost)
+    qp_infeasible: float = 0.1  # [s]
+
+
+@dataclass(frozen=True)
 class SafetyThresholds:
     """Thresholds of the report's event rates. A run is an event when its measure is strictly
     beyond the threshold (``<`` for times, ``>`` for decelerations)."""

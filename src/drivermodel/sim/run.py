@@ -114,6 +114,7 @@ def _summary(
 def _execute(scenario: Scenario, folder: RunFolder) -> dict[str, Any]:
     """Run the scenario, writing its traces into ``folder``; returns the summary."""
     from drivermodel.metrics import compute_run_metrics
+    from drivermodel.metrics.control import control_lost_reason
 
     wall0 = time.perf_counter()
     parts = build_run(scenario, folder.sumo_dir)
@@ -140,6 +141,8 @@ def _execute(scenario: Scenario, folder: RunFolder) -> dict[str, Any]:
     # the safety and behaviour metrics (drivermodel.metrics), from the traces just written;
     # where both define a quantity (decision and wait time, accepted gap) they agree
     summary.update(metrics)
+    # the first criterion of a run that lost control (metrics.control): "" when it kept it
+    summary["control_lost_reason"] = control_lost_reason(metrics)
     return summary
 
 
