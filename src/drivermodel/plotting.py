@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from drivermodel.errors import InputError
+from drivermodel.metrics.outcome import control_lost_text, shown_status
 
 
 def load_run(run_dir: str | Path) -> tuple[dict, pd.DataFrame, pd.DataFrame, dict]:
@@ -27,15 +29,35 @@ def load_run(run_dir: str | Path) -> tuple[dict, pd.DataFrame, pd.DataFrame, dic
 
 def plot_run(run_dir: str | Path, out: str | Path | None = None) -> Path:
     """Write a PNG: the intersection with the ego's and foes' paths, and the main series."""
+    import matplotlib.pyplot as plt
+
+    run_dir = Path(run_dir)
+    out = Path(out) if out is not None else run_dir / "run.png"
+    fig = run_figure(run_dir)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def plot_title(summary: dict) -> str:
+    """The plot's title: the run, its shown status (:func:`metrics.outcome.shown_status`) and,
+    for a run that lost the car, when and why (a second line)."""
+    lost = control_lost_text(summary)
+    return (
+        f"{summary.get('scenario')} - {summary.get('driver')} "
+        f"({summary.get('phenotype', '')}) seed {summary.get('seed')}: {shown_status(summary)}"
+        + (f"\n{lost}" if lost else "")
+    )
+
+
+def run_figure(run_dir: str | Path) -> Any:
+    """The figure of :func:`plot_run` (a matplotlib ``Figure``; the caller closes it)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    run_dir = Path(run_dir)
-    summary, ts, foes, geo = load_run(run_dir)
-    out = Path(out) if out is not None else run_dir / "run.png"
-
+    summary, ts, foes, geo = load_run(Path(run_dir))
     fig = plt.figure(figsize=(13, 7.5))
     gs = fig.add_gridspec(4, 2, width_ratios=(1.15, 1))
     ax = fig.add_subplot(gs[:, 0])
@@ -68,10 +90,8 @@ def plot_run(run_dir: str | Path, out: str | Path | None = None) -> Path:
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.legend(loc="upper right", fontsize=8)
-    ax.set_title(
-        f"{summary.get('scenario')} - {summary.get('driver')} "
-        f"({summary.get('phenotype', '')}) seed {summary.get('seed')}: {summary.get('status')}"
-    )
+    lost = control_lost_text(summary)
+    ax.set_title(plot_title(summary), color="tab:red" if lost else "black")
 
     t = ts["t"].to_numpy()
     series = [
@@ -90,12 +110,12 @@ def plot_run(run_dir: str | Path, out: str | Path | None = None) -> Path:
                 a.plot(t, np.where(np.isfinite(y), y, np.nan), label=name)
         if summary.get("t_go") is not None:
             a.axvline(summary["t_go"], color="tab:green", ls=":", lw=1)
+        if lost and summary.get("control_lost_time") is not None:
+            a.axvline(summary["control_lost_time"], color="tab:red", ls="--", lw=1)
         a.set_ylabel(label, fontsize=8)
         a.legend(fontsize=7, loc="upper right")
         if row < len(series) - 1:
             a.tick_params(labelbottom=False)
     a.set_xlabel("t [s]")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return fig

@@ -14,8 +14,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from drivermodel.plotting import plot_run
+    from drivermodel.metrics.outcome import control_lost_text, shown_status
+    from drivermodel.plotting import load_run, plot_run
 
     out = plot_run(args.run_dir, args.out)
-    print(f"wrote {out}")
+    summary = load_run(args.run_dir)[0]
+    lost = control_lost_text(summary)
+    print(f"wrote {out}: {shown_status(summary)}{' (' + lost + ')' if lost else ''}")
     return 0

@@ -49,12 +49,13 @@ def _cell(rate: float, lo: float, hi: float) -> str:
 
 
 def summary_lines(report) -> list[str]:
-    """The per-group table printed at the end: runs, serious conflict and collision rates
-    (Wilson 95 %), the critical gap (ML, Troutbeck 1992; Raff) and the mean wait."""
+    """The per-group table printed at the end: runs, the runs that lost control (counted
+    apart, not in the rates), serious conflict and collision rates (Wilson 95 %), the
+    critical gap (ML, Troutbeck 1992; Raff) and the mean wait."""
     s = report.summary
     cols = [c for c in ("phenotype", "coupling") if c in s.columns]
     head = (
-        f"{'group':<26} {'runs':>4}  {'serious conflict':<19} {'collision':<19} "
+        f"{'group':<26} {'runs':>4} {'lost':>4}  {'serious conflict':<19} {'collision':<19} "
         f"{'crit. gap ML/Raff [s]':<21} {'wait [s]':>8}"
     )
     lines = [head]
@@ -77,8 +78,12 @@ def summary_lines(report) -> list[str]:
         gap += f" / {raff:.1f}" if math.isfinite(raff) else " / -"
         wait = f"{r['wait_mean']:.1f}" if math.isfinite(r["wait_mean"]) else "-"
         lines.append(
-            f"{name:<26} {int(r['runs']):>4}  {serious:<19} {coll:<19} {gap:<21} {wait:>8}"
+            f"{name:<26} {int(r['runs']):>4} {int(r.get('control_lost', 0)):>4}  "
+            f"{serious:<19} {coll:<19} {gap:<21} {wait:>8}"
         )
+    from drivermodel.report.page import LOST_DEFINITION
+
+    lines.append(f"lost: runs that lost control ({LOST_DEFINITION}), left out of the rates")
     return lines
 
 

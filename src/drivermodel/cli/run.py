@@ -67,7 +67,10 @@ def main(args: argparse.Namespace) -> int:
 
     result = run_scenario(scenario, args.out)
     s = result.summary
-    print(f"run {s['run_id']}: {result.status} ({result.message})")
+    from drivermodel.metrics.outcome import control_lost_text, shown_status
+
+    lost = control_lost_text(s)
+    print(f"run {s['run_id']}: {shown_status(s)} ({result.message}{'; ' + lost if lost else ''})")
     if result.status != "failed":
         print(
             f"  driver {s.get('driver')} ({s.get('phenotype', '-')}, coupling "

@@ -9,6 +9,7 @@ import pandas as pd
 
 from drivermodel.errors import InputError
 from drivermodel.io import read_toml
+from drivermodel.metrics.outcome import control_lost
 from drivermodel.metrics.thresholds import SafetyThresholds, thresholds_from
 from drivermodel.view.data import RUN_FILES
 
@@ -19,6 +20,23 @@ FINISHED = ("ok", "collision")
 def finished_runs(df: pd.DataFrame) -> pd.DataFrame:
     """The rows of a summary table whose run finished (status "ok" or "collision")."""
     return df[df["status"].isin(FINISHED)]
+
+
+def lost_control(df: pd.DataFrame) -> pd.Series:
+    """Per row of a summary table, whether the run lost the car (``control_lost``,
+    :mod:`drivermodel.metrics.control`); False where the table has no such value."""
+    if "control_lost" not in df.columns:
+        return pd.Series(False, index=df.index)
+    return df["control_lost"].map(lambda v: control_lost({"control_lost": v})).astype(bool)
+
+
+def risk_runs(df: pd.DataFrame) -> pd.DataFrame:
+    """The finished runs that kept the car: those the report's rates, measures, paired
+    comparisons and distributions are computed over. A run that lost control (out of its
+    lane, off the road, its arm's QP infeasible) is counted apart: what followed the loss is
+    the model's failure to drive, not the phenotype's risk."""
+    done = finished_runs(df)
+    return done[~lost_control(done)]
 
 
 def batch_thresholds(batch_dir: Path) -> tuple[SafetyThresholds, str | None]:

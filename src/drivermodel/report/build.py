@@ -24,9 +24,9 @@ from drivermodel.metrics.thresholds import SafetyThresholds
 from drivermodel.report.batch_folder import (
     RUN_FILES,
     damaged_runs,
-    finished_runs,
     read_batch_folder,
     resolve_thresholds,
+    risk_runs,
 )
 from drivermodel.report.compare import factor_independent, paired_comparisons
 from drivermodel.report.figures import acceptance_figure, ecdf_figure, trajectory_figure
@@ -132,7 +132,7 @@ def _write(
     """Write the report of a batch's summary table ``df`` into the folder ``out``."""
     rng = np.random.default_rng(seed)
     cols = group_columns(df, axes)
-    done = finished_runs(df)
+    done = risk_runs(df)  # finished and kept the car: the runs of the rates and the ECDFs
     # a column with one value (e.g. one scenario) groups nothing: keep it out of the labels
     shown = [c for c in cols if df[c].nunique(dropna=False) > 1] or cols[:1]
 

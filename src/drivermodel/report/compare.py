@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.metrics.thresholds import SafetyThresholds
-from drivermodel.report.batch_folder import finished_runs
+from drivermodel.report.batch_folder import risk_runs
 from drivermodel.report.stats import paired_difference
 from drivermodel.report.tables import METRICS, run_events
 
@@ -54,11 +54,11 @@ def paired_comparisons(
 
     One row per (other group columns, level, measure): ``comparison`` ("strong - weak"),
     ``n_pairs``, ``mean``, ``ci_low``, ``ci_high`` (nan from fewer than ``min_n`` pairs) and
-    ``all_equal``. Only finished runs count; a pair needs both runs finished with a finite
-    value.
+    ``all_equal``. Only finished runs that kept the car count (``risk_runs``); a pair needs
+    both runs counted with a finite value.
     """
     t = thresholds or SafetyThresholds()
-    done = finished_runs(df)
+    done = risk_runs(df)  # finished, and kept the car
     if factor not in cols or "seed" not in done.columns or done[factor].nunique() < 2:
         return pd.DataFrame()
     others = [c for c in cols if c != factor]

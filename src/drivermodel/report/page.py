@@ -10,7 +10,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from drivermodel.metrics.control import REASONS
+from drivermodel.metrics.outcome import reason_words
 from drivermodel.metrics.thresholds import SafetyThresholds
+from drivermodel.report.batch_folder import finished_runs, lost_control
 from drivermodel.report.compare import factor_independent
 from drivermodel.report.html_parts import (
     CSS,
@@ -25,6 +28,10 @@ from drivermodel.report.html_parts import (
     rate_cell,
 )
 from drivermodel.report.tables import EVENTS, METRICS, label
+
+#: the criteria of a lost run, in words (drivermodel.metrics.control)
+LOST_WORDS = {r: reason_words(r) for r in REASONS}
+LOST_DEFINITION = "; ".join(LOST_WORDS.values())
 
 #: the measures of the key comparisons, per factor
 KEY_MEASURES = {
@@ -96,6 +103,7 @@ def summary_table(
         rec |= {
             "runs": int(r["runs"]),
             "failed": int(r["failed"]),
+            "control_lost": int(r.get("control_lost", 0)),
             **{
                 f"{e}_rate": r.get(f"{e}_rate", np.nan)
                 for e in ("serious_conflict", "conflict", "collision")
@@ -126,6 +134,7 @@ def summary_table(
                 group_label_html(r, shown),
                 f"{int(r['runs']) - int(r['failed'])}"
                 + (f" <small>({int(r['failed'])} failed)</small>" if r["failed"] else ""),
+                lost_cell(r),
                 rate_cell(r, "serious_conflict", t.min_n),
                 rate_cell(r, "conflict", t.min_n),
                 rate_cell(r, "collision", t.min_n),
@@ -134,6 +143,19 @@ def summary_table(
             ]
         )
     return pd.DataFrame(summary_rows), html_rows
+
+
+def lost_cell(r: pd.Series) -> str:
+    """A group's runs that lost the car, with the first criterion of each (counted apart)."""
+    k = int(r.get("control_lost", 0) or 0)
+    if not k:
+        return "0"
+    parts = [
+        f"{int(r.get(f'control_lost_{reason}', 0) or 0)} {html.escape(word)}"
+        for reason, word in LOST_WORDS.items()
+        if r.get(f"control_lost_{reason}", 0)
+    ]
+    return f"<b>{k}</b>" + (f"<br><small>{', '.join(parts)}</small>" if parts else "")
 
 
 def _rate_rows(c: PageContent) -> list[list[str]]:
@@ -145,6 +167,13 @@ def _rate_rows(c: PageContent) -> list[list[str]]:
             continue
         rate_rows.append([label(e, t), *(rate_cell(r, e, t.min_n) for _, r in rates.iterrows())])
     counts_rows = []
+    if "control_lost" in rates:
+        counts_rows.append(
+            [
+                "lost control (counted apart: not in the rates above)",
+                *(lost_cell(r) for _, r in rates.iterrows()),
+            ]
+        )
     for name, col in (
         ("went onto an open road (no conflicting traffic judged)", "no_conflicting_traffic"),
         ("no road user through a conflict zone the ego used (no PET)", "no_conflict_zone_user"),
@@ -234,6 +263,7 @@ def _top(c: PageContent) -> list[str]:
     """The head of the page, the summary table and the key comparisons."""
     df, t, shown = c.df, c.t, c.shown
     counts = df["status"].value_counts().to_dict()
+    n_lost = int(lost_control(finished_runs(df)).sum())
     key_html = "".join(
         comparison_table(comp, KEY_MEASURES.get(str(comp["factor"].iloc[0])), c.cols, shown, t)
         for comp in c.comps
@@ -247,7 +277,11 @@ def _top(c: PageContent) -> list[str]:
         f"<p>{len(df)} runs ("
         + ", ".join(f"{html.escape(str(k))}: {v}" for k, v in sorted(counts.items()))
         + f"), grouped by {html.escape(', '.join(shown) or 'nothing')}. Only finished runs (ok or "
-        "collision) count in the rates and measures; failed runs are listed at the end.</p>",
+        "collision) that kept the car count in the rates, measures, comparisons and "
+        f"distributions; failed runs are listed at the end. {n_lost} finished run(s) lost "
+        f"control ({html.escape(LOST_DEFINITION)}): they are counted apart (the lost-control "
+        "column) and left out of the collision and conflict rates, because what followed the "
+        "loss is the model's failure to drive, not the phenotype's risk.</p>",
         "<h2>Summary</h2>",
         "<p class='note'>Per group: event rates with Wilson 95% intervals and k/n runs; the "
         "critical gap by maximum likelihood (Troutbeck 1992) with a 95% bootstrap interval over "
@@ -257,6 +291,7 @@ def _top(c: PageContent) -> list[str]:
             [
                 "group",
                 "finished runs",
+                "lost control (not in the rates)",
                 label("serious_conflict", t),
                 label("conflict", t),
                 "collision",
@@ -282,8 +317,8 @@ def _rates_and_gaps(c: PageContent) -> list[str]:
     cg_rows = _critical_gap_rows(c)
     parts = [
         "<h2>Conflict measures and their rates</h2>",
-        "<p class='note'>Each cell: rate, [Wilson 95% interval], events/finished runs. "
-        "Thresholds and their sources are listed under Definitions.</p>",
+        "<p class='note'>Each cell: rate, [Wilson 95% interval], events/finished runs that kept "
+        "the car. Thresholds and their sources are listed under Definitions.</p>",
         html_table(["event", *grp_rows], _rate_rows(c)),
         "<h2>Gap acceptance</h2>",
         f"<p class='note'>Every gap offered while the ego waited at the line, accepted or "

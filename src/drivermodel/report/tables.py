@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from drivermodel.metrics.control import REASONS, control_lost_reason
 from drivermodel.metrics.thresholds import SafetyThresholds
-from drivermodel.report.batch_folder import finished_runs
+from drivermodel.report.batch_folder import finished_runs, lost_control, risk_runs
 from drivermodel.report.stats import bootstrap_mean_ci, wilson_ci
 
 #: the metrics of the table, in order, with their units
@@ -171,6 +172,16 @@ def run_events(df: pd.DataFrame, thresholds: SafetyThresholds | None = None) -> 
     return out
 
 
+def _reasons(df: pd.DataFrame) -> pd.Series:
+    """The first criterion of each run that lost control (its ``control_lost_reason``, else
+    from its ``control_lost_time_<reason>`` fields)."""
+    return pd.Series(
+        [r.get("control_lost_reason") or control_lost_reason(r) for r in df.to_dict("records")],
+        index=df.index,
+        dtype=object,
+    )
+
+
 def _groups(df: pd.DataFrame, cols: list[str]):
     if not cols:
         yield (), df
@@ -187,13 +198,14 @@ def metrics_table(
 ) -> pd.DataFrame:
     """Long table: one row per group and metric, with n (finite values), mean, ci_low, ci_high.
 
-    Only runs that finished (status "ok" or "collision") count. PET and TTC of runs with no
+    Only runs that finished (status "ok" or "collision") and kept the car count
+    (:func:`~drivermodel.report.batch_folder.risk_runs`). PET and TTC of runs with no
     conflict are not finite (no value) and are left out of the mean, so their n says how many
     runs had one; ``n_inf`` counts the runs where it never happened (inf: e.g. no conflicting
     road user, an open road at the go), ``n_missing`` those without a value (nan: e.g. never
     went). No interval from fewer than ``min_n`` values (ci_low, ci_high nan).
     """
-    done = finished_runs(df)
+    done = risk_runs(df)
     cols = group_columns(done) if cols is None else cols
     rows = []
     for key, g in _groups(done, cols):
@@ -227,8 +239,10 @@ def rates_table(
     thresholds: SafetyThresholds | None = None,
     cols: list[str] | None = None,
 ) -> pd.DataFrame:
-    """One row per group: runs, failed runs, and every event's count ``<e>_k``, its n
-    ``<e>_n`` (finished runs), rate ``<e>_rate`` and Wilson (1927) 95 % interval
+    """One row per group: runs, failed runs, ``control_lost`` (finished runs that lost the
+    car, counted apart: out of the events' n) with ``control_lost_<reason>`` per first
+    criterion, and every event's count ``<e>_k``, its n ``<e>_n`` (finished runs that kept the
+    car), rate ``<e>_rate`` and Wilson (1927) 95 % interval
     ``<e>_ci_low``/``<e>_ci_high`` (nan when n < ``thresholds.min_n``: too few runs). Also
     ``no_conflicting_traffic`` (went onto an open road: no gap judged) and ``no_conflict_zone_user``
     (no road user through a conflict zone the ego used: PET inf), counted, never dropped.
@@ -239,9 +253,15 @@ def rates_table(
     rows = []
     for key, g in _groups(df, cols):
         key = key if isinstance(key, tuple) else (key,)
-        done = finished_runs(g)
+        finished = finished_runs(g)
+        lost = lost_control(finished)
+        done = finished[~lost]
         row = {**dict(zip(cols, key, strict=True)), "runs": len(g)}
         row["failed"] = int((g["status"] == "failed").sum())
+        row["control_lost"] = int(lost.sum())
+        reasons = _reasons(finished[lost])
+        for reason in REASONS:
+            row[f"control_lost_{reason}"] = int((reasons == reason).sum())
         events = run_events(done, t)
         if "went_while_unsafe" in done.columns:
             events["went_while_unsafe"] = _col(done, "went_while_unsafe", False)

@@ -16,8 +16,9 @@ from pathlib import Path
 import pandas as pd
 
 from drivermodel.errors import InputError
+from drivermodel.metrics.outcome import shown_status
 from drivermodel.report.batch_folder import FINISHED as FINISHED  # re-exported
-from drivermodel.report.batch_folder import finished_runs
+from drivermodel.report.batch_folder import finished_runs, lost_control
 
 VIEWS_DIR = "views"
 
@@ -79,18 +80,43 @@ def runs_section(
     from drivermodel.metrics.params import MetricParams
 
     links = view_links(df, report_dir)
-    cols = ["run_id", *group_cols, "seed", "status", "min_pet", "min_ttc", "accepted_gap_tta"]
+    # the status as every consumer shows it (drivermodel.metrics.outcome): control_lost for a
+    # run that lost the car
+    df = df.assign(outcome=[shown_status(r) for r in df.to_dict("records")])
+    cols = ["run_id", *group_cols, "seed", "outcome", "min_pet", "min_ttc", "accepted_gap_tta"]
     collided = pd.Series(False, index=df.index)
     for c in ("collision_sumo", "collision_footprint"):
         if c in df:
             collided |= df[c].fillna(False).astype(bool)
     pet = pd.to_numeric(df.get("min_pet", pd.Series(float("nan"), index=df.index)))
-    conflict = df[collided | (pet < MetricParams().pet_critical)]
-    parts = ["<h2>Conflicts: the runs behind them</h2>"]
+    lost = lost_control(df)
+    conflict = df[(collided | (pet < MetricParams().pet_critical)) & ~lost]
+    parts = []
+    if lost.any():
+        parts += [
+            "<h2>Lost control: the runs behind it</h2>",
+            f"<p>{int(lost.sum())} runs lost the car (counted apart from the rates; the first "
+            "criterion and when).</p>",
+            _table(
+                df[lost],
+                [
+                    "run_id",
+                    *group_cols,
+                    "seed",
+                    "outcome",
+                    "control_lost_reason",
+                    "control_lost_time",
+                    "max_abs_lateral_offset",
+                    "qp_fallback_longest",
+                ],
+                links,
+            ),
+        ]
+    parts.append("<h2>Conflicts: the runs behind them</h2>")
     if len(conflict):
         parts.append(
             f"<p>{len(conflict)} runs with a collision or a PET below "
-            f"{MetricParams().pet_critical} s.</p>"
+            f"{MetricParams().pet_critical} s (of the runs that kept the car).</p>"
         )
         parts.append(_table(conflict, cols, links))
     else:

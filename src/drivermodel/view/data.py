@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.errors import InputError
+from drivermodel.metrics.outcome import control_lost, control_lost_text, shown_status
 from drivermodel.view.events import PET_EVENT_MAX, TTC_EVENT_MAX, conflict_events
 from drivermodel.view.events import pet_time as pet_time  # re-exported
 
@@ -256,6 +257,9 @@ META_KEYS = (
     "collision_sumo",
     "collision_footprint",
     "swing_width",
+    "control_lost",
+    "control_lost_time",
+    "control_lost_reason",
 )
 
 
@@ -266,11 +270,36 @@ def _meta(summary: dict, fps: float, dt_rec: float, columns: list[str]) -> dict[
     for k, v in list(meta.items()):
         if isinstance(v, float) and not math.isfinite(v):
             meta[k] = None if math.isnan(v) else ("inf" if v > 0 else "-inf")
+    # what the run's outcome is, as every consumer shows it (drivermodel.metrics.outcome)
+    meta["status_shown"] = shown_status(summary)
+    meta["control_lost_text"] = control_lost_text(summary)
     meta["fps"] = fps
     meta["recorded_step"] = round(dt_rec, 6)
     meta["columns"] = columns
     meta["pet_event_max"], meta["ttc_event_max"] = PET_EVENT_MAX, TTC_EVENT_MAX
     return meta
+
+
+def lost_event(summary: dict, ego: dict[str, Any]) -> list[dict[str, Any]]:
+    """The moment the run lost the car (``control_lost_time``), as an event where the ego was
+    at its nearest frame; [] when it kept the car."""
+    t = summary.get("control_lost_time")
+    if not control_lost(summary) or not isinstance(t, int | float) or not math.isfinite(t):
+        return []
+    xs = [(abs(tf - t), x, y) for tf, x, y in zip(ego["t"], ego["cx"], ego["cy"], strict=True)]
+    near = min((e for e in xs if e[1] is not None), default=None)
+    return [
+        {
+            "kind": "control lost",
+            "t": round(float(t), 3),
+            "value": None,
+            "foe": str(summary.get("control_lost_reason") or ""),
+            "zone": "",
+            "x": near[1] if near else 0.0,
+            "y": near[2] if near else 0.0,
+            "severe": True,
+        }
+    ]
 
 
 def build_payload(run_dir: str | Path, fps: float = 20.0) -> dict[str, Any]:
@@ -312,6 +341,7 @@ def build_payload(run_dir: str | Path, fps: float = 20.0) -> dict[str, Any]:
         "x": per_frame(_num(sel["x"], 2)),  # [m] centre of gravity (the trail)
         "y": per_frame(_num(sel["y"], 2)),
     }
+    ego_at = {"t": frames.tolist(), "cx": ego["cx"], "cy": ego["cy"]}
     series = {c: per_frame(_num(sel[c], d)) for c, d in SERIES_DECIMALS.items() if c in sel}
     if "gap_tta" in series:
         tta = sel["gap_tta"].to_numpy(float)
@@ -337,6 +367,9 @@ def build_payload(run_dir: str | Path, fps: float = 20.0) -> dict[str, Any]:
         "gap_foe": gap,
         "foes": foe_list,
         "geometry": _geometry_payload(geometry),
-        "events": conflict_events(ts, foes, geometry, summary),
+        "events": sorted(
+            conflict_events(ts, foes, geometry, summary) + lost_event(summary, ego_at),
+            key=lambda e: e["t"],
+        ),
         "arms": arm_payload(run_dir, sel, have),
     }

@@ -532,9 +532,11 @@
   const m = D.meta;
   const txt = (v, d, u) => (v === "inf" ? "none" : fin(v) ? v.toFixed(d) + (u || "") : "-");
   $("title").textContent = (m.scenario || "run") + ": " + (m.driver || "") + (m.preset ? " (" + m.preset + ")" : m.phenotype && m.phenotype !== m.driver ? " (" + m.phenotype + ")" : "") + ", seed " + m.seed;
-  const facts = [["status", m.status, "status-" + m.status], ["run", m.run_id], ["network", m.network],
+  const statusShown = m.status_shown || m.status;
+  const facts = [["status", statusShown, "status-" + statusShown], ["run", m.run_id], ["network", m.network],
     ["go at", txt(m.t_go, 2, " s")], ["wait", txt(m.wait_time, 2, " s")], ["accepted gap TTA", txt(m.accepted_gap_tta, 2, " s")],
     ["min PET", txt(m.min_pet, 2, " s")], ["min TTC", txt(m.min_ttc, 2, " s")], ["swing width", txt(m.swing_width, 2, " m")]];
+  if (m.control_lost_text) facts.splice(1, 0, ["outcome", m.control_lost_text, "status-control_lost"]);
   $("facts").innerHTML = "";
   for (const [k, v, cls] of facts) {
     const s = document.createElement("span"); s.textContent = k + ": " + (v === undefined || v === null ? "-" : v);
@@ -545,7 +547,7 @@
     const s = document.createElement("span"); s.textContent = name; s.className = "chip"; s.style.background = phaseColour(k); pl.appendChild(s);
   });
   const tb = $("events").querySelector("tbody");
-  if (!D.events.length) { const tr = document.createElement("tr"); tr.innerHTML = "<td colspan='5'>no PET, TTC or collision event in this run</td>"; tb.appendChild(tr); }
+  if (!D.events.length) { const tr = document.createElement("tr"); tr.innerHTML = "<td colspan='5'>no PET, TTC, collision or control-lost event in this run</td>"; tb.appendChild(tr); }
   for (const e of D.events) {
     const tr = document.createElement("tr"); tr.className = "event" + (e.severe ? " severe" : "");
     for (const v of [e.t.toFixed(2), e.kind, fin(e.value) ? e.value.toFixed(2) + " s" : "", e.foe, e.zone]) {
@@ -557,7 +559,7 @@
   const notes = [
     N + " frames, " + (N > 1 ? ((T[N - 1] - T[0]) / (N - 1)).toFixed(3) : "-") + " s apart (recorded every " + m.recorded_step + " s, shown at up to " + m.fps + " per second): every value shown is a recorded sample, none is interpolated.",
     "Road users: oriented footprints from foes.parquet (centre, heading, length, width); the ego's from timeseries.parquet (front bumper less half a length). Conflicting: the footprint entered one of the turn's conflict zones, or the driver judged its gap.",
-    "Events: PET per conflict zone at the second road user's entry (up to " + m.pet_event_max + " s), the minimum TTC per road user at its time (up to " + m.ttc_event_max + " s), collisions of the footprints (drivermodel.metrics); red: PET below 1.5 s or a collision.",
+    "Events: PET per conflict zone at the second road user's entry (up to " + m.pet_event_max + " s), the minimum TTC per road user at its time (up to " + m.ttc_event_max + " s), collisions of the footprints (drivermodel.metrics), and the moment the run lost the car (control lost: out of its lane by more than 1 m, off the road, or the arm's QP infeasible for more than 0.1 s; drivermodel.metrics.control); red: PET below 1.5 s, a collision or control lost.",
     "Phases shown are the trace's own: " + D.phase.names.join(", ") + ".",
   ];
   if (A.available) {
