@@ -58,3 +58,13 @@ def collision_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def artifacts() -> Path:
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     return ARTIFACTS
+
+
+@pytest.fixture(scope="session")
+def weak_arm_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The two-way turn with a deliberately weakened arm (every muscle's F_max x 0.1): its
+    activation QP stays infeasible, so the run loses the car (``control_lost``)."""
+    s = load_scenario(SCEN / "coupled_twoway.toml", {"driver.params.body.strength_scale": 0.1})
+    result = run_scenario(s, tmp_path_factory.mktemp("weak_arm"))
+    assert result.summary["control_lost"], result.message
+    return result.run_dir

@@ -212,3 +212,19 @@ def test_baseline_collision_run_viewer(browser, collision_run, tmp_path, artifac
     page.screenshot(path=str(artifacts / "baseline_collision.png"), full_page=True)
     assert canvas_stats(page, "arm-canvas")["colours"] > 5  # the wheel is still drawn
     page.close()
+
+
+def test_a_run_that_lost_the_car_says_so(browser, weak_arm_run, tmp_path, artifacts) -> None:
+    page, messages, _ = open_view(browser, write_view(weak_arm_run, tmp_path / "v.html"))
+    assert [m for m in messages if m[0] in ("error", "pageerror")] == []
+    facts = page.inner_text("#facts")
+    assert "status: control_lost" in facts and "control lost at t=" in facts
+    colour = page.evaluate("getComputedStyle(document.querySelector('.status-control_lost')).color")
+    assert colour == "rgb(198, 40, 40)"  # red, as a collision
+    rows = page.inner_text("#events")
+    assert "control lost" in rows and "qp_infeasible" in rows
+    page.click("#events tr.event.severe >> nth=0")  # jump to it
+    state = page.evaluate("window.drivermodelViewer.state")
+    assert "control lost" in state["drawn"]["events"]
+    page.screenshot(path=str(artifacts / "weak_arm_control_lost.png"), full_page=True)
+    page.close()
