@@ -14,7 +14,8 @@ aggressive/conservative with strong on ``scenarios/coupled_allway.toml``, 60 s, 
 processes): per preset the mean and median wait [s] (a driver that never went counts the
 whole run), the share that went without priority (out of turn), that stalled (no go within
 10 s of its turn), that went while a non-yielding road user was within HCM's 7.1 s, with a
-PET below 1.5 s, and collisions; then the Fig 9-10 comparisons (means over the runs that went).
+PET below 1.5 s, collisions (SUMO contact or footprint overlap) and the runs that lost control;
+then the Fig 9-10 comparisons (means over the runs that went).
 """
 
 from __future__ import annotations
@@ -81,11 +82,15 @@ def load(
 
 
 def allway_table(data: dict[str, dict[int, dict]]) -> str:
-    """The four-way stop per preset (see the module docstring), as a Markdown table."""
+    """The four-way stop per preset (see the module docstring), as a Markdown table: the
+    collisions are the runs' one collision answer (``drivermodel.metrics.outcome.collided``:
+    SUMO's contact or the footprints' overlap), lost control its ``control_lost``."""
+    from drivermodel.metrics.outcome import collided, control_lost
+
     rows = [
         "| preset | n | mean wait [s] | median wait [s] | out of turn | stalled | unsafe go "
-        "| PET < 1.5 s | collisions | swing [m] | time at max [s] |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| PET < 1.5 s | collisions | lost control | swing [m] | time at max [s] |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for p in ALLWAY_PRESETS:
         runs = list(data.get(p, {}).values())
@@ -104,7 +109,7 @@ def allway_table(data: dict[str, dict[int, dict]]) -> str:
             f"| {p} | {len(runs)} | {wait.mean():.2f} | {np.median(wait):.2f} "
             f"| {share('went_without_priority')} | {share('stall_after_turn')} "
             f"| {share('went_while_unsafe')} | {pet:.0%} "
-            f"| {sum(bool(r['collision_sumo']) for r in runs)} "
+            f"| {sum(collided(r) for r in runs)} | {sum(control_lost(r) for r in runs)} "
             f"| {_mean(went, 'swing_out'):.3f} | {_mean(went, 'time_at_max_intensity'):.2f} |"
         )
     return "\n".join(rows)
@@ -143,6 +148,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.run:
         lo, hi = (int(x) for x in args.seeds.split("-"))
         run_batch(args.results, range(lo, hi + 1), args.insert_time)
+    from drivermodel.metrics.outcome import collided
+
     data = load(args.results)
     print(
         f"{'preset':>20} {'n':>3} {'went':>4} {'swing m':>8} {'t@max s':>8} {'wait s':>7}"
@@ -152,7 +159,7 @@ def main(argv: list[str] | None = None) -> int:
         runs = list(data.get(p, {}).values())
         went = [r for r in runs if r["went"]]
         unsafe = sum(1 for r in went if (r.get("accepted_gap_tta") or 99) < UNSAFE_TTA)
-        coll = sum(1 for r in runs if r["status"] == "collision")
+        coll = sum(collided(r) for r in runs)
         print(
             f"{p:>20} {len(runs):3d} {len(went):4d} {_mean(went, 'swing_out'):8.3f}"
             f" {_mean(went, 'time_at_max_intensity'):8.2f} {_mean(went, 'wait_time'):7.2f}"

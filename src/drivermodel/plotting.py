@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.errors import InputError
-from drivermodel.metrics.outcome import control_lost_text, shown_status
+from drivermodel.metrics.outcome import collision_text, control_lost_text, shown_status
 
 
 def load_run(run_dir: str | Path) -> tuple[dict, pd.DataFrame, pd.DataFrame, dict]:
@@ -40,13 +40,14 @@ def plot_run(run_dir: str | Path, out: str | Path | None = None) -> Path:
 
 
 def plot_title(summary: dict) -> str:
-    """The plot's title: the run, its shown status (:func:`metrics.outcome.shown_status`) and,
-    for a run that lost the car, when and why (a second line)."""
+    """The plot's title: the run and its shown status (:func:`metrics.outcome.shown_status`),
+    then the collision answer (:func:`metrics.outcome.collision_text`) and, for a run that
+    lost the car, when and why."""
     lost = control_lost_text(summary)
     return (
         f"{summary.get('scenario')} - {summary.get('driver')} "
         f"({summary.get('phenotype', '')}) seed {summary.get('seed')}: {shown_status(summary)}"
-        + (f"\n{lost}" if lost else "")
+        f"\ncollision: {collision_text(summary)}" + (f"\n{lost}" if lost else "")
     )
 
 

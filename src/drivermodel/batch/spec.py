@@ -63,7 +63,9 @@ RESERVED = frozenset(
         "wait_time", "decision_time", "accepted_gap_tta", "accepted_gap_distance",
         "n_rejected_gaps", "collision_sumo", "n_collisions_all", "ego_final_edge",
         "ego_on_exit_edge", "max_abs_lateral_offset", "ego_length", "ego_width",
-        "timers_s", "loop_wall_time_s", "wall_time_s", "metrics_error",
+        "timers_s", "loop_wall_time_s", "wall_time_s", "metrics_error", "t_collision_sumo",
+        "control_lost_reason", "collision", "collision_source", "collision_phase",
+        "t_collision",
     }
 )  # fmt: skip
 

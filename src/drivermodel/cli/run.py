@@ -67,7 +67,7 @@ def main(args: argparse.Namespace) -> int:
 
     result = run_scenario(scenario, args.out)
     s = result.summary
-    from drivermodel.metrics.outcome import control_lost_text, shown_status
+    from drivermodel.metrics.outcome import collision_text, control_lost_text, shown_status
 
     lost = control_lost_text(s)
     print(f"run {s['run_id']}: {shown_status(s)} ({result.message}{'; ' + lost if lost else ''})")
@@ -81,7 +81,7 @@ def main(args: argparse.Namespace) -> int:
             f"{_fmt(s.get('decision_time'), ' s')}  {_gap_text(s)}"
         )
         print(
-            f"  collision: {s.get('collision_sumo')}  exit edge reached: "
+            f"  collision: {collision_text(s)}  exit edge reached: "
             f"{s.get('ego_on_exit_edge')}  max |lateral offset| "
             f"{_fmt(s.get('max_abs_lateral_offset'), ' m')}"
         )

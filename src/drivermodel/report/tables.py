@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.metrics.control import REASONS, control_lost_reason
+from drivermodel.metrics.outcome import collided
 from drivermodel.metrics.thresholds import SafetyThresholds
 from drivermodel.report.batch_folder import finished_runs, lost_control, risk_runs
 from drivermodel.report.stats import bootstrap_mean_ci, wilson_ci
@@ -125,7 +126,9 @@ def run_events(df: pd.DataFrame, thresholds: SafetyThresholds | None = None) -> 
     """One boolean column per event of ``EVENTS`` for every run of a summary table (events
     whose measures the table lacks are left out). Definitions, with ``t`` the thresholds:
 
-    - collision: ``collision_sumo`` or ``collision_footprint``;
+    - collision: the run's one collision answer, ``collision`` (SUMO's contact or the
+      footprints' overlap; ``collision_sumo`` or ``collision_footprint`` for a table from
+      before it), read by :func:`drivermodel.metrics.outcome.collided`;
     - serious_conflict / conflict: ``min_pet`` < t.pet_serious / t.pet_conflict (a run with no
       PET, inf, had no road user through a zone the ego used: not a conflict);
     - low_ttc: ``min_ttc`` < t.ttc; high_drac: ``max_drac`` > t.drac;
@@ -139,9 +142,9 @@ def run_events(df: pd.DataFrame, thresholds: SafetyThresholds | None = None) -> 
     t = thresholds or SafetyThresholds()
     c = df.columns
     out = pd.DataFrame(index=df.index)
-    if "collision_sumo" in c or "collision_footprint" in c:
-        out["collision"] = _col(df, "collision_sumo", False) | _col(
-            df, "collision_footprint", False
+    if {"collision", "collision_sumo", "collision_footprint"} & set(c):
+        out["collision"] = pd.Series(
+            [collided(r) for r in df.to_dict("records")], index=df.index, dtype=bool
         )
     if "min_pet" in c:
         pet = _col(df, "min_pet", np.nan)

@@ -16,7 +16,7 @@ from pathlib import Path
 import pandas as pd
 
 from drivermodel.errors import InputError
-from drivermodel.metrics.outcome import shown_status
+from drivermodel.metrics.outcome import collided, collision_text, shown_status
 from drivermodel.report.batch_folder import FINISHED as FINISHED  # re-exported
 from drivermodel.report.batch_folder import finished_runs, lost_control
 
@@ -82,15 +82,26 @@ def runs_section(
     links = view_links(df, report_dir)
     # the status as every consumer shows it (drivermodel.metrics.outcome): control_lost for a
     # run that lost the car
-    df = df.assign(outcome=[shown_status(r) for r in df.to_dict("records")])
-    cols = ["run_id", *group_cols, "seed", "outcome", "min_pet", "min_ttc", "accepted_gap_tta"]
-    collided = pd.Series(False, index=df.index)
-    for c in ("collision_sumo", "collision_footprint"):
-        if c in df:
-            collided |= df[c].fillna(False).astype(bool)
+    records = df.to_dict("records")
+    # the one collision answer (drivermodel.metrics.outcome.collided), shown in words
+    hit = pd.Series([collided(r) for r in records], index=df.index, dtype=bool)
+    df = df.assign(
+        outcome=[shown_status(r) for r in records],
+        collision=[collision_text(r) for r in records],
+    )
+    cols = [
+        "run_id",
+        *group_cols,
+        "seed",
+        "outcome",
+        "collision",
+        "min_pet",
+        "min_ttc",
+        "accepted_gap_tta",
+    ]
     pet = pd.to_numeric(df.get("min_pet", pd.Series(float("nan"), index=df.index)))
     lost = lost_control(df)
-    conflict = df[(collided | (pet < MetricParams().pet_critical)) & ~lost]
+    conflict = df[(hit | (pet < MetricParams().pet_critical)) & ~lost]
     parts = []
     if lost.any():
         parts += [

@@ -99,6 +99,7 @@ def _summary(
         "accepted_gap_distance": gap[1] if gap else None,
         "n_rejected_gaps": driver.n_rejected,
         "collision_sumo": col is not None,
+        "t_collision_sumo": col.time if col is not None else None,  # [s] SUMO's report
         "n_collisions_all": len(outcome.collisions),
         "ego_final_edge": ego_edge,
         "ego_on_exit_edge": ego_edge == exit_edge,
@@ -114,7 +115,9 @@ def _summary(
 def _execute(scenario: Scenario, folder: RunFolder) -> dict[str, Any]:
     """Run the scenario, writing its traces into ``folder``; returns the summary."""
     from drivermodel.metrics import compute_run_metrics
+    from drivermodel.metrics.collision import collision_fields
     from drivermodel.metrics.control import control_lost_reason
+    from drivermodel.metrics.run_metrics import clean_timeseries
 
     wall0 = time.perf_counter()
     parts = build_run(scenario, folder.sumo_dir)
@@ -143,6 +146,17 @@ def _execute(scenario: Scenario, folder: RunFolder) -> dict[str, Any]:
     summary.update(metrics)
     # the first criterion of a run that lost control (metrics.control): "" when it kept it
     summary["control_lost_reason"] = control_lost_reason(metrics)
+    # the one collision answer: SUMO's contact or the footprints' overlap (metrics.collision)
+    summary.update(
+        collision_fields(
+            summary["collision_sumo"],
+            summary["t_collision_sumo"],
+            bool(metrics["collision_footprint"]),
+            float(metrics["t_collision_footprint"]),
+            clean_timeseries(ts),
+            geometry,
+        )
+    )
     return summary
 
 

@@ -18,7 +18,12 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.errors import InputError
-from drivermodel.metrics.outcome import control_lost, control_lost_text, shown_status
+from drivermodel.metrics.outcome import (
+    collision_text,
+    control_lost,
+    control_lost_text,
+    shown_status,
+)
 from drivermodel.view.events import PET_EVENT_MAX, TTC_EVENT_MAX, conflict_events
 from drivermodel.view.events import pet_time as pet_time  # re-exported
 
@@ -260,6 +265,10 @@ META_KEYS = (
     "control_lost",
     "control_lost_time",
     "control_lost_reason",
+    "collision",
+    "collision_source",
+    "collision_phase",
+    "t_collision",
 )
 
 
@@ -273,6 +282,7 @@ def _meta(summary: dict, fps: float, dt_rec: float, columns: list[str]) -> dict[
     # what the run's outcome is, as every consumer shows it (drivermodel.metrics.outcome)
     meta["status_shown"] = shown_status(summary)
     meta["control_lost_text"] = control_lost_text(summary)
+    meta["collision_text"] = collision_text(summary)
     meta["fps"] = fps
     meta["recorded_step"] = round(dt_rec, 6)
     meta["columns"] = columns

@@ -77,7 +77,8 @@ def write_video(run_dir: str | Path, out: str | Path, fps: float = 10.0, dpi: in
     m = payload["meta"]
     fig.suptitle(
         f"{m.get('scenario')}: {m.get('driver')} ({m.get('preset') or m.get('phenotype') or ''}),"
-        f" seed {m.get('seed')}, {m.get('status_shown') or m.get('status')}"
+        f" seed {m.get('seed')}, {m.get('status_shown') or m.get('status')}; collision: "
+        f"{m.get('collision_text', '-')}"
         + (f"; {m['control_lost_text']}" if m.get("control_lost_text") else ""),
         fontsize=11,
     )

@@ -533,10 +533,10 @@
   const txt = (v, d, u) => (v === "inf" ? "none" : fin(v) ? v.toFixed(d) + (u || "") : "-");
   $("title").textContent = (m.scenario || "run") + ": " + (m.driver || "") + (m.preset ? " (" + m.preset + ")" : m.phenotype && m.phenotype !== m.driver ? " (" + m.phenotype + ")" : "") + ", seed " + m.seed;
   const statusShown = m.status_shown || m.status;
-  const facts = [["status", statusShown, "status-" + statusShown], ["run", m.run_id], ["network", m.network],
+  const facts = [["status", statusShown, "status-" + statusShown], ["collision", m.collision_text, m.collision_text && m.collision_text !== "no" ? "status-collision" : ""], ["run", m.run_id], ["network", m.network],
     ["go at", txt(m.t_go, 2, " s")], ["wait", txt(m.wait_time, 2, " s")], ["accepted gap TTA", txt(m.accepted_gap_tta, 2, " s")],
     ["min PET", txt(m.min_pet, 2, " s")], ["min TTC", txt(m.min_ttc, 2, " s")], ["swing width", txt(m.swing_width, 2, " m")]];
-  if (m.control_lost_text) facts.splice(1, 0, ["outcome", m.control_lost_text, "status-control_lost"]);
+  if (m.control_lost_text) facts.splice(2, 0, ["outcome", m.control_lost_text, "status-control_lost"]);
   $("facts").innerHTML = "";
   for (const [k, v, cls] of facts) {
     const s = document.createElement("span"); s.textContent = k + ": " + (v === undefined || v === null ? "-" : v);
