@@ -45,10 +45,11 @@ def control_lost(summary: Mapping[str, Any]) -> bool:
 
 
 def shown_status(summary: Mapping[str, Any]) -> str:
-    """One of :data:`STATUSES` (module docstring)."""
+    """One of :data:`STATUSES` (module docstring); a status other than ok / collision (e.g.
+    a batch table's "missing") is passed through."""
     status = str(summary.get("status") or "failed")
     if status not in ("ok", "collision"):
-        return "failed"
+        return status
     if control_lost(summary):
         return "control_lost"
     return "collision" if collided(summary) else "ok"

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.metrics.control import REASONS
-from drivermodel.metrics.outcome import reason_words
+from drivermodel.metrics.outcome import reason_words, shown_status
 from drivermodel.metrics.thresholds import SafetyThresholds
 from drivermodel.report.batch_folder import finished_runs, lost_control
 from drivermodel.report.compare import factor_independent
@@ -262,7 +262,8 @@ def _comparison_html(c: PageContent) -> list[str]:
 def _top(c: PageContent) -> list[str]:
     """The head of the page, the summary table and the key comparisons."""
     df, t, shown = c.df, c.t, c.shown
-    counts = df["status"].value_counts().to_dict()
+    # the runs by their status as every consumer shows it (metrics.outcome.shown_status)
+    counts = pd.Series([shown_status(r) for r in df.to_dict("records")]).value_counts().to_dict()
     n_lost = int(lost_control(finished_runs(df)).sum())
     key_html = "".join(
         comparison_table(comp, KEY_MEASURES.get(str(comp["factor"].iloc[0])), c.cols, shown, t)
