@@ -96,6 +96,12 @@ SUMMARY_FIELDS: dict[str, str] = {
     "offroad_distance": "number", "offroad_time": "number", "turn_duration": "number",
     "peak_lat_acc": "number", "peak_lat_jerk": "number", "peak_wheel_rate": "number",
     "muscle_effort": "number", "peak_activation": "number", "time_saturated": "number",
+    # whether the run kept the car (metrics.control) and the one collision answer
+    "control_lost": "bool", "control_lost_time": "number", "control_lost_reason": "text",
+    "control_lost_time_lane": "number", "control_lost_time_offroad": "number",
+    "control_lost_time_qp_infeasible": "number", "lane_excess_max": "number",
+    "qp_fallback_longest": "number", "collision": "bool", "collision_source": "text",
+    "collision_phase": "text", "t_collision": "number", "t_collision_sumo": "number",
 }  # fmt: skip
 #: the summary fields of each conflict zone, ``<prefix><zone id>``, and their kinds
 ZONE_FIELDS: dict[str, str] = {"pet_": "number", "ego_entered_": "bool"}
