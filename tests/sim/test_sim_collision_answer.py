@@ -1,5 +1,6 @@
 """One collision definition everywhere (issue 24), on a real run whose collision only the
-footprints see: the four-way-stop demo, aggressive-weak, seed 10. Its arm loses the wheel
+footprints see: the four-way-stop demo, aggressive-weak, seed 10, with the wheel error handed
+to the arms unsaturated (the form before ``task_error_max``). Its arm loses the wheel
 after the exit (``control_lost``) and the car, across the centre line, overlaps an oncoming
 foe's footprint without SUMO reporting contact (measured 2026-12-25: ``collision_sumo``
 false, ``collision_footprint`` true at 45.2 s). The summary, the one-line run report, the
@@ -25,7 +26,13 @@ from drivermodel.scenario import load_scenario
 from drivermodel.sim import run_scenario
 
 SCEN = REPO / "scenarios"
-CASE = {"driver.params.preset": "aggressive-weak", "run.seed": 10}
+#: the wheel error handed to the arms unsaturated (``task_error_max`` above pi, the former
+#: form): with the default saturation at 1 rad this run keeps its lane and collides with nothing
+CASE = {
+    "driver.params.preset": "aggressive-weak",
+    "run.seed": 10,
+    "driver.params.body.task_error_max": 1e6,
+}
 
 
 @pytest.fixture(scope="module")
@@ -91,9 +98,10 @@ def test_every_consumer_gives_the_same_answer(run, tmp_path, capsys) -> None:
     # the one-line run report of drivermodel run (the same scenario and seed)
     scenario = tmp_path / "case.toml"
     text = (SCEN / "coupled_allway.toml").read_text()
-    text = text.replace('preset = "neutral-weak"', 'preset = "aggressive-weak"').replace(
-        "seed = 1\n", "seed = 10\n"
-    )
+    text = text.replace(
+        'preset = "neutral-weak"',
+        'preset = "aggressive-weak"\nbody = { task_error_max = 1e6 }',
+    ).replace("seed = 1\n", "seed = 10\n")
     scenario.write_text(text)
     assert cli_main(["run", str(scenario), "--out", str(tmp_path / "o")]) == 0
     lines = capsys.readouterr().out.splitlines()
