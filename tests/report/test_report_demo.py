@@ -34,7 +34,9 @@ def test_demo_batch_and_its_report(tmp_path, capsys):
     assert cli_main(["report", str(res.out)]) == 0
     report_s = time.perf_counter() - t0
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith("group") and len(out) == 1 + 8 + 1  # header, 8 groups, path
+    # header, 8 groups, the legend of the lost-control column, path
+    assert out[0].startswith("group") and len(out) == 1 + 8 + 1 + 1, out
+    assert out[-2].startswith("lost: runs that lost control") and out[-1].startswith("report: ")
     print(f"demo: batch {batch_s:.1f} s, report {report_s:.1f} s")
 
     # a critical gap per group, and none from HCM, whose all-way-stop method has none. (Here
