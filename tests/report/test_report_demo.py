@@ -60,7 +60,8 @@ def test_demo_batch_and_its_report(tmp_path, capsys):
     assert (rejected == runs["rejected_gaps"]).all()
 
     rates = pd.read_csv(res.out / "report" / "rates.csv")
-    assert (rates["serious_conflict_n"] >= 10).all()
+    # the rates are over the runs that kept the car; with the lost ones, every run of the group
+    assert ((rates["serious_conflict_n"] + rates["control_lost"]) >= 10).all()
     assert rates["serious_conflict_ci_low"].notna().all()  # n >= 5: every group has one
 
     html = res.out / "report" / "report.html"
