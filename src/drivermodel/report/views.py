@@ -22,6 +22,13 @@ from drivermodel.report.batch_folder import finished_runs, lost_control, run_fol
 from drivermodel.sim.run_folder import check_run_id
 
 VIEWS_DIR = "views"
+#: the lost-control table's headers (its field names would not fit a 1280 px page)
+LOST_LABELS = {
+    "control_lost_reason": "criterion",
+    "control_lost_time": "at [s]",
+    "max_abs_lateral_offset": "max offset [m]",
+    "qp_fallback_longest": "longest QP spell [s]",
+}
 
 
 def view_file(report_dir: Path, run_id: str) -> Path:
@@ -60,9 +67,13 @@ def _cell(v: object) -> str:
     return html.escape(str(v))
 
 
-def _table(rows: pd.DataFrame, cols: list[str], links: dict[str, str]) -> str:
+def _table(
+    rows: pd.DataFrame, cols: list[str], links: dict[str, str], labels: dict[str, str] | None = None
+) -> str:
+    """Rows with their viewer links; a column's header is its name or its ``labels`` entry."""
     cols = [c for c in cols if c in rows.columns]
-    head = "".join(f"<th>{html.escape(c)}</th>" for c in ["run", *cols[1:], "viewer"])
+    names = [(labels or {}).get(c, c) for c in cols[1:]]
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in ["run", *names, "viewer"])
     body = []
     for _, r in rows.iterrows():
         run_id = str(r["run_id"])
@@ -122,6 +133,7 @@ def runs_section(
                     "qp_fallback_longest",
                 ],
                 links,
+                LOST_LABELS,
             ),
         ]
     parts.append("<h2>Conflicts: the runs behind them</h2>")
