@@ -62,7 +62,10 @@ def test_demo_batch_and_its_report(tmp_path, capsys):
     rates = pd.read_csv(res.out / "report" / "rates.csv")
     # the rates are over the runs that kept the car; with the lost ones, every run of the group
     assert ((rates["serious_conflict_n"] + rates["control_lost"]) >= 10).all()
-    assert rates["serious_conflict_ci_low"].notna().all()  # n >= 5: every group has one
+    # an interval exactly where n >= 5 runs kept the car, "too few" below: while the arm loses
+    # the car in most demo turns, most groups have too few
+    has_ci = rates["serious_conflict_ci_low"].notna()
+    assert (has_ci == (rates["serious_conflict_n"] >= 5)).all(), rates.to_string()
 
     html = res.out / "report" / "report.html"
     check = check_page(html, html.parent / "report_screenshot.png")
