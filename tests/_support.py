@@ -6,6 +6,30 @@ import os
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+#: the scenario the batch-file tests build their batches on
+BATCH_BASE = REPO / "scenarios" / "allway_stop.toml"
+
+
+def batch_file(folder: Path, body: str, base: Path = BATCH_BASE, name: str = "b.toml") -> Path:
+    """A batch file ``folder/name`` of scenario ``base`` with ``body`` after its [batch] table."""
+    path = folder / name
+    path.write_text(f'[batch]\nname = "b"\nscenario = "{base}"\n{body}')
+    return path
+
+
+def one_line(capsys) -> str:
+    """The one non-blank line a refused command wrote to stderr (no traceback)."""
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1 and "Traceback" not in err, err
+    return lines[0]
+
+
+def tree(folder: Path) -> dict[str, bytes]:
+    """Every file under ``folder`` with its bytes (to show nothing changed)."""
+    return {
+        p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*") if p.is_file()
+    }
 
 
 def cli_env() -> dict[str, str]:

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from _support import REPO
+from _support import BATCH_BASE, REPO, batch_file, one_line, tree
 from drivermodel.batch import load_batch, run_batch
 from drivermodel.batch.spec import RESERVED
 from drivermodel.batch.store import _flat, reserved
@@ -18,26 +18,7 @@ from drivermodel.cli import main as cli_main
 from drivermodel.errors import InputError
 from drivermodel.sim.run_folder import LABEL_FIELDS, SUMMARY_FIELDS, field_kind, wrong_field
 
-BASE = REPO / "scenarios" / "allway_stop.toml"
-
-
-def batch_file(folder: Path, body: str, name: str = "b.toml") -> Path:
-    path = folder / name
-    path.write_text(f'[batch]\nname = "b"\nscenario = "{BASE}"\n{body}')
-    return path
-
-
-def one_line(capsys) -> str:
-    err = capsys.readouterr().err
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1 and "Traceback" not in err, err
-    return lines[0]
-
-
-def tree(folder: Path) -> dict[str, bytes]:
-    return {
-        p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*") if p.is_file()
-    }
+BASE = BATCH_BASE
 
 
 # ---- no axis named after a summary field --------------------------------------------------
@@ -138,7 +119,7 @@ def never(scenario, runs_dir):  # pragma: no cover - every run of these batches 
 
 def finished_batch(tmp_path: Path) -> tuple[Path, Path]:
     """A batch file of one run and its folder, the run finished (as after a whole batch)."""
-    path = batch_file(tmp_path, "seeds = [1]\n", "first.toml")
+    path = batch_file(tmp_path, "seeds = [1]\n", name="first.toml")
     batch = load_batch(path)
     out = tmp_path / "out"
     run = out / "runs" / batch.runs[0].run_id
@@ -152,7 +133,7 @@ def finished_batch(tmp_path: Path) -> tuple[Path, Path]:
 def test_a_second_batch_file_on_a_finished_batch_s_folder_is_refused(tmp_path, capsys):
     first, out = finished_batch(tmp_path)
     before = tree(out)
-    second = batch_file(tmp_path, "seeds = [2]\n", "second.toml")
+    second = batch_file(tmp_path, "seeds = [2]\n", name="second.toml")
     assert cli_main(["batch", str(second), "--out", str(out), "--no-progress"]) == 2
     line = one_line(capsys)
     assert f": --out = '{out}': a new folder, or this batch's own folder to resume it" in line

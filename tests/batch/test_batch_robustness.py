@@ -8,12 +8,11 @@ import os
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pandas as pd
 import pytest
 
-from _support import REPO, cli_env, synthetic_folder
+from _support import BATCH_BASE, REPO, batch_file, cli_env, one_line, synthetic_folder
 from drivermodel.batch import load_batch, run_batch
 from drivermodel.batch.spec import MAX_RUNS, RESERVED
 from drivermodel.batch.store import LOCK_NAME, batch_lock, write_summary
@@ -21,20 +20,7 @@ from drivermodel.cli import main as cli_main
 from drivermodel.errors import InputError
 from drivermodel.report.build import build_report
 
-BASE = REPO / "scenarios" / "allway_stop.toml"
-
-
-def batch_file(folder: Path, body: str, base: Path = BASE) -> Path:
-    path = folder / "b.toml"
-    path.write_text(f'[batch]\nname = "b"\nscenario = "{base}"\n{body}')
-    return path
-
-
-def one_line(capsys) -> str:
-    err = capsys.readouterr().err
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1 and "Traceback" not in err, err
-    return lines[0]
+BASE = BATCH_BASE
 
 
 # ---- one writer per folder ----------------------------------------------------------------

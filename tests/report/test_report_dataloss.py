@@ -10,26 +10,12 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from _support import REPO, synthetic_folder
+from _support import REPO, one_line, synthetic_folder, tree
 from drivermodel.batch.store import write_summary
 from drivermodel.cli import main as cli_main
 from drivermodel.errors import InputError
 from drivermodel.report.build import build_report
 from drivermodel.report.out_folder import MARKER
-
-
-def one_line(capsys) -> str:
-    err = capsys.readouterr().err
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1 and "Traceback" not in err, err
-    return lines[0]
-
-
-def tree(folder: Path) -> dict[str, bytes]:
-    """Every file under ``folder`` with its bytes (to show nothing changed)."""
-    return {
-        p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*") if p.is_file()
-    }
 
 
 def no_temporaries(folder: Path) -> bool:
