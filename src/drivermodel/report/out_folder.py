@@ -69,35 +69,33 @@ def check_out(final: Path, option: str = "--out") -> None:
     """An :class:`InputError` on ``option`` unless the report may be written at ``final``:
     it does not exist, is an empty folder, or is a report folder holding only what its marker
     lists (which the new report then replaces). Reads only; nothing is written or deleted."""
+
+    def refused(why: str) -> InputError:
+        return InputError(None, option, str(final), ACCEPTED + why)
+
     if final.is_symlink():
-        raise InputError(None, option, str(final), f"{ACCEPTED} (this is a symbolic link)")
+        raise refused(" (this is a symbolic link)")
     if not final.exists():
         return
     if not final.is_dir():
-        raise InputError(None, option, str(final), f"{ACCEPTED} (this is a file)")
+        raise refused(" (this is a file)")
     try:
         entries = _entries(final)
     except OSError as err:
-        raise InputError(None, option, str(final), f"{ACCEPTED} ({err.strerror})") from None
+        raise refused(f" ({err.strerror})") from None
     if not entries:
         return
     listed = _listed(final)
     if listed is None:
         first = entries[0].rstrip("/")
-        raise InputError(
-            None,
-            option,
-            str(final),
-            f"{ACCEPTED} (it holds {first} and no {MARKER}: give another {option}, or empty "
-            "or remove the folder yourself)",
+        raise refused(
+            f" (it holds {first} and no {MARKER}: give another {option}, or empty or remove "
+            "the folder yourself)"
         )
     foreign = [e for e in entries if e != MARKER and e not in listed]
     if foreign:
         first = foreign[0].rstrip("/")
-        raise InputError(
-            None,
-            option,
-            str(final),
-            f"{ACCEPTED}, holding only what it wrote ({first} is not the report's: move it "
-            f"out or give another {option})",
+        raise refused(
+            f", holding only what it wrote ({first} is not the report's: move it out or give "
+            f"another {option})"
         )
