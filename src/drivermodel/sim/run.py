@@ -23,6 +23,10 @@ from drivermodel.sim.run_folder import RunFolder, base_summary, failure_summary
 
 __all__ = ["RunResult", "run_scenario", "warm_up"]
 
+#: the trace columns a collision's phase is read from (metrics.collision), with the pose
+#: columns by which the metrics' cleaning drops samples
+_PHASE_COLUMNS = ("t", "phase", "path_s", "x", "y", "psi", "speed")
+
 
 @dataclass(frozen=True)
 class RunResult:
@@ -153,7 +157,8 @@ def _execute(scenario: Scenario, folder: RunFolder) -> dict[str, Any]:
             summary["t_collision_sumo"],
             bool(metrics["collision_footprint"]),
             float(metrics["t_collision_footprint"]),
-            clean_timeseries(ts),
+            # the phase needs only these columns (the metrics cleaned the whole trace already)
+            clean_timeseries(ts[[c for c in _PHASE_COLUMNS if c in ts.columns]]),
             geometry,
         )
     )
