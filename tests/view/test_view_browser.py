@@ -221,6 +221,9 @@ def test_a_run_that_lost_the_car_says_so(browser, weak_arm_run, tmp_path, artifa
     assert "status: control_lost" in facts and "control lost at t=" in facts
     colour = page.evaluate("getComputedStyle(document.querySelector('.status-control_lost')).color")
     assert colour == "rgb(198, 40, 40)"  # red, as a collision
+    # the longer facts line wraps: no horizontal scrolling at the test's viewport
+    width = page.evaluate("document.documentElement.scrollWidth")
+    assert width <= VIEWPORT["width"], width
     rows = page.inner_text("#events")
     assert "control lost" in rows and "qp_infeasible" in rows
     page.click("#events tr.event.severe >> nth=0")  # jump to it
