@@ -62,7 +62,7 @@ def test_wheel_turn_180_and_back_tracks_with_bounded_drift(two_hands: bool) -> N
 
 
 def test_rim_task_space_option_also_turns() -> None:
-    body = Body(BodyParams(task_space="rim"))
+    body = Body(BodyParams(task_space="rim", control_law="cmc"))  # a task space of the cmc law
     trace = run(body, 2.5, quintic(0.2, 1.5, 0.0, 0.8))
     assert abs(trace[-1, 1] - trace[-1, 2]) < 0.15
     assert np.max(trace[:, 5]) < 1e-4
@@ -159,7 +159,8 @@ def test_degraded_internal_model_tracks_worse() -> None:
     f = quintic(0.1, 1.0, 0.0, 0.8)
 
     def worst(**kw: float) -> float:
-        trace = run(Body(BodyParams(**kw)), 1.5, f)
+        # the internal model's errors are the per-arm cmc law's (the constrained law is exact)
+        trace = run(Body(BodyParams(control_law="cmc", **kw)), 1.5, f)
         return float(np.max(np.abs(trace[:, 1] - trace[:, 2])))
 
     nominal = worst()

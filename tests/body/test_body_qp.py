@@ -138,17 +138,27 @@ def test_dual_newton_equals_piqp_on_random_problems(shape: tuple[int, int], a_mi
     assert worst_exact < 1e-11, worst_exact
 
 
+#: [-] activations: piqp at the body's tolerances, and the dual Newton method, against a tight
+#: piqp solve, per control law: the per-arm law's 2-4 torque rows; the constrained law's one
+#: wheel-acceleration row, whose coefficients (accelerations per activation) spread over more
+#: decades, so the tight reference itself is good to ~1e-9 there
+QP_TOL = {"cmc": (1e-6, 1e-9), "constrained": (1e-5, 1e-8)}
+
+
+@pytest.mark.parametrize("law", ["cmc", "constrained"])
 @pytest.mark.parametrize("solver", ["dual_newton", "piqp"])
 @pytest.mark.parametrize("two_hands", [False, True])
-def test_qp_tolerance_on_a_wheel_turn_against_a_tight_solve(two_hands: bool, solver: str) -> None:
+def test_qp_tolerance_on_a_wheel_turn_against_a_tight_solve(
+    two_hands: bool, solver: str, law: str
+) -> None:
     # The QPs a 1 s wheel turn poses, solved by the body's solver and again with piqp at
     # 1e-12 and piqp's default fraction to the boundary: piqp's activations (at the body's
-    # tolerances, see ActivationQP._new_solver) agree within 1e-6, the dual Newton method's
-    # (exact up to round-off) within 1e-9, in 1-2 warm-started steps a solve.
+    # tolerances, see ActivationQP._new_solver) agree within QP_TOL[law][0], the dual Newton
+    # method's (exact up to round-off) within QP_TOL[law][1], in 1-2 warm-started steps a solve.
     from drivermodel.body import Body, BodyParams
     from drivermodel.body.trajectory import quintic
 
-    body = Body(BodyParams(two_hands=two_hands, qp_solver=solver))
+    body = Body(BodyParams(two_hands=two_hands, qp_solver=solver, control_law=law))
     posed: list[tuple[np.ndarray, np.ndarray]] = []
     solve = body.qp.solve
 
@@ -171,7 +181,7 @@ def test_qp_tolerance_on_a_wheel_turn_against_a_tight_solve(two_hands: bool, sol
     ref = [tight.solve(A, b).copy() for A, b in posed]
     assert not tight.fallback
     err = np.abs(np.array(got) - np.array(ref)).max()
-    assert err < (1e-6 if solver == "piqp" else 1e-9), err
+    assert err < QP_TOL[law][0 if solver == "piqp" else 1], err
     if solver == "dual_newton":
         assert body.qp.path == "dual_newton"
         assert np.mean(steps[1:]) <= 2.0, steps

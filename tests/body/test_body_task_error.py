@@ -6,6 +6,10 @@ its target. In the coupled driver's demo turns this happened after the junction 
 car that had run wide asked for the wheel-range limit (-9.42 rad) with the wheel still at
 +3.7 rad: the wheel wound the wrong way and the car left the road. Real Pinocchio-shaped
 multibody, muscles and the activation QP; SUMO for the driver's run.
+
+The aliasing is the per-arm law's (``control_law = "cmc"``, whose task is the hand's rim
+point); these tests use it. The default closed-chain law's task is the wheel angle itself, so
+it cannot alias; it saturates the error the same way.
 """
 
 from __future__ import annotations
@@ -29,7 +33,7 @@ TARGET = 4.0  # [rad] a wheel target past pi from the wheel at rest
 
 def _step_response(task_error_max: float, n: int = 300) -> np.ndarray:
     """Wheel angles [rad] of n body steps after a step of the target to TARGET."""
-    body = Body(BodyParams(two_hands=True, task_error_max=task_error_max))
+    body = Body(BodyParams(two_hands=True, task_error_max=task_error_max, control_law="cmc"))
     body.reset(0.0)
     out = np.empty(n)
     for i in range(n):
@@ -66,7 +70,12 @@ def test_task_error_max_is_checked_when_the_scenario_is_loaded() -> None:
 DEMO = REPO / "scenarios" / "coupled_allway.toml"
 #: the demo run that left the road after the exit (aggressive, seed 2: 5.5 m off its path,
 #: 2.56 m off the road, with the wheel target at the wheel-range limit)
-DEMO_RUN = {"driver.params.preset": "aggressive-weak", "run.seed": 2, "run.duration": 40.0}
+DEMO_RUN = {
+    "driver.params.preset": "aggressive-weak",
+    "run.seed": 2,
+    "run.duration": 40.0,
+    "driver.params.body.control_law": "cmc",
+}
 
 
 def _demo(tmp: Path, **extra: float) -> tuple[dict, pd.DataFrame]:

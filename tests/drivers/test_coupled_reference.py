@@ -23,7 +23,9 @@ swing within ``TOL_SWING_TABLE`` = 1e-5 m and the lateral offset within ``TOL_OF
 
 Both tests give the arms the wheel error unsaturated, as when the references were written
 (``UNSATURATED``: ``task_error_max`` above pi); the default saturates it at 1 rad, which
-changes the two-way turn (``tests/body/test_body_task_error.py``).
+changes the two-way turn (``tests/body/test_body_task_error.py``), and the per-arm control law
+they were written with (``PER_ARM``: ``control_law = "cmc"``; the default closed-chain law,
+``body/constrained.py``, drives every turn differently).
 
 The references (``data/coupled_reference_*.csv.gz``, ``data/make_coupled_reference.py``) were
 written by main 1cde531, whose recorded ``wheel_rate`` lagged one sample (issue 16: the
@@ -59,7 +61,7 @@ def _maker():
 def test_fixed_seed_trace_equals_the_reference(case: str) -> None:
     ref = pd.read_csv(DATA / f"coupled_reference_{case}.csv.gz")
     maker = _maker()
-    new = maker.trace(case, {**maker.GEOMETRY, **maker.UNSATURATED})
+    new = maker.trace(case, {**maker.GEOMETRY, **maker.UNSATURATED, **maker.PER_ARM})
     assert len(new) == len(ref), (len(new), len(ref))
     for col in ref.columns:
         if col == "wheel_rate":
@@ -81,7 +83,9 @@ def test_fixed_seed_trace_equals_the_reference(case: str) -> None:
 def test_the_default_table_paths_swing_within_10_um_of_the_reference(case: str) -> None:
     ref = pd.read_csv(DATA / f"coupled_reference_{case}.csv.gz")
     maker = _maker()
-    new = maker.trace(case, maker.UNSATURATED)  # the default muscle paths: from the table
+    new = maker.trace(
+        case, {**maker.UNSATURATED, **maker.PER_ARM}
+    )  # the default muscle paths: from the table
     assert len(new) == len(ref), (len(new), len(ref))
     offset_new, offset_ref = new["lateral_offset"].to_numpy(), ref["lateral_offset"].to_numpy()
     assert not np.array_equal(offset_new, offset_ref)  # the table is in use: not the geometry

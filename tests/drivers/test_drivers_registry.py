@@ -30,9 +30,14 @@ def test_the_registry_holds_the_shipped_drivers() -> None:
     assert set(driver_names()) >= {"baseline", "coupled"}
 
 
+#: per driver, overrides under which every declared column has something to record: the
+#: coupled driver's QP-fallback spell columns need a spell (a weakened arm)
+EXERCISE = {"coupled": {"driver.params": {"body": {"strength_scale": 0.05}}}}
+
+
 @pytest.mark.parametrize("name", driver_names())
 def test_every_declared_trace_column_is_written(name: str, tmp_path: Path) -> None:
-    scenario = _scenario(name)
+    scenario = _scenario(name, **EXERCISE.get(name, {}))
     parts = build_run(scenario, tmp_path / "sumo")
     with parts.traffic:
         driver = parts.make_driver()

@@ -1,6 +1,7 @@
 """One collision definition everywhere (issue 24), on a real run whose collision only the
-footprints see: the four-way-stop demo, aggressive-weak, seed 10, with the wheel error handed
-to the arms unsaturated (the form before ``task_error_max``). Its arm loses the wheel
+footprints see: the four-way-stop demo, aggressive-weak, seed 10, with the per-arm control law
+(``cmc``) and the wheel error handed to the arms unsaturated (the form before
+``task_error_max``). Its arm loses the wheel
 after the exit (``control_lost``) and the car, across the centre line, overlaps an oncoming
 foe's footprint without SUMO reporting contact (measured 2026-12-25: ``collision_sumo``
 false, ``collision_footprint`` true at 45.2 s). The summary, the one-line run report, the
@@ -32,6 +33,7 @@ CASE = {
     "driver.params.preset": "aggressive-weak",
     "run.seed": 10,
     "driver.params.body.task_error_max": 1e6,
+    "driver.params.body.control_law": "cmc",  # the per-arm law, whose rim target aliases
 }
 
 
@@ -100,7 +102,7 @@ def test_every_consumer_gives_the_same_answer(run, tmp_path, capsys) -> None:
     text = (SCEN / "coupled_allway.toml").read_text()
     text = text.replace(
         'preset = "neutral-weak"',
-        'preset = "aggressive-weak"\nbody = { task_error_max = 1e6 }',
+        'preset = "aggressive-weak"\nbody = { task_error_max = 1e6, control_law = "cmc" }',
     ).replace("seed = 1\n", "seed = 10\n")
     scenario.write_text(text)
     assert cli_main(["run", str(scenario), "--out", str(tmp_path / "o")]) == 0

@@ -4,7 +4,10 @@ plot's title, in the viewer's status and in the report, which counts it apart; t
 scenario with the arm at full strength keeps the car, as does the baseline driver.
 
 The weakened arm: ``driver.params.body.strength_scale = 0.1`` (every muscle's F_max x 0.1; the
-body's check accepts any value > 0). ``k_a`` (the excitation gain) does not weaken the arm:
+body's check accepts any value > 0) at the two-way stop, whose scenario uses the paper's
+per-arm law; at the four-way stop, under the default closed-chain law (the rim carries the
+arms' weight, the muscles choose the squeeze), 0.1 keeps the car (0.30 m off its path at most)
+and 0.05 (``WEAK_ALLWAY``) does not. ``k_a`` (the excitation gain) does not weaken the arm:
 at ``k_a = 0.05`` the two-way turn still has no QP fallback (measured 2026-12-25).
 """
 
@@ -33,6 +36,7 @@ from drivermodel.sim import run_scenario
 
 SCEN = REPO / "scenarios"
 WEAK = {"driver.params.body.strength_scale": 0.1}
+WEAK_ALLWAY = {"driver.params.body.strength_scale": 0.05}
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +47,7 @@ def runs(tmp_path_factory: pytest.TempPathFactory) -> dict:
     cases = {
         "normal": (SCEN / "coupled_twoway.toml", {}),
         "weak": (SCEN / "coupled_twoway.toml", WEAK),
-        "weak_allway": (SCEN / "coupled_allway.toml", WEAK),
+        "weak_allway": (SCEN / "coupled_allway.toml", WEAK_ALLWAY),
         "baseline": (SCEN / "allway_stop.toml", {"run.duration": 30.0}),
     }
     results = {}
@@ -128,7 +132,9 @@ def test_the_run_line_says_control_lost(runs, tmp_path, capsys) -> None:
     scenario = tmp_path / "weak.toml"
     text = (SCEN / "coupled_twoway.toml").read_text()
     scenario.write_text(
-        text.replace("[driver.params]\n", "[driver.params]\nbody = { strength_scale = 0.1 }\n")
+        text.replace(
+            'body = { control_law = "cmc" }', 'body = { control_law = "cmc", strength_scale = 0.1 }'
+        )
     )
     assert cli_main(["run", str(scenario), "--out", str(tmp_path / "o")]) == 0
     first = capsys.readouterr().out.splitlines()[0]

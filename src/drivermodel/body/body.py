@@ -15,6 +15,7 @@ import math
 import numpy as np
 import pinocchio as pin
 
+from drivermodel.body.constrained import ConstrainedRows, torque_maps
 from drivermodel.body.control import TaskController
 from drivermodel.body.hands import Hands
 from drivermodel.body.multibody import arm_ik, build_model, grip_constraints, hand_grip_angles
@@ -107,10 +108,34 @@ class Body(Hands):
         self._con = np.zeros((self.n_arms, N_CON))  # planar: the grips, set by ``Hands``
         self._hand_xy = np.zeros((self.n_arms, 2))  # [m] scratch of ``hand_rim_angles``
         weights = arrays.f_max * arrays.l_opt if p.volume_weighted else None
-        self.qp = ActivationQP(
-            len(self.muscle_names), 2 * self.n_arms, weights, p.min_activation, p.qp_solver
-        )
+        # the QP of the last control step (the constrained law's has 1 row while every hand
+        # holds, 3 while one lets go or reaches: one instance per row count, in ``_qps``)
+        rows = 1 if p.control_law == "constrained" else 2 * self.n_arms
+        self.qp = ActivationQP(len(self.muscle_names), rows, weights, p.min_activation, p.qp_solver)
         self.controller = TaskController(self.model, self.hand_frames, p)
+        self._constrained = (
+            ConstrainedRows(
+                self._geo,
+                len(self.muscle_names),
+                p.wheel_radius,
+                p.wheel_inertia,
+                p.wheel_damping,
+                p.wheel_stiffness,
+                p.k_x,
+                p.k_v,
+            )  # fmt: skip
+            if p.control_law == "constrained"
+            else None
+        )
+        self._qps = {rows: self.qp}  # per number of rows (the constrained law's)
+        self.grip_force = np.zeros(self.n_arms)  # [N] constrained law: each hand's, predicted
+        n = len(self.muscle_names)
+        self._torque_maps = (  # constrained law: scratch of ``constrained.torque_maps``
+            np.zeros(n),
+            np.zeros(n),
+            np.zeros((2 * self.n_arms, n)),
+            np.zeros(2 * self.n_arms),
+        )
         self.regrip = RegripPlanner(p, p.regrip, regrip or RegripParams())
         # every hand's grip as a Pinocchio constraint (the description; diagnostics, tests)
         self._all_constraints, _ = grip_constraints(self.model, p)
@@ -272,8 +297,34 @@ class Body(Hands):
         self.controller.compute(
             q_s, v_s, theta_d, rate_d, accel_d, external_wheel_torque, *self._control_args
         )
-        self.a_tilde[:] = self.qp.solve(self._a_mat, self._b_vec)
-        self.qp_fallback = self.qp.fallback
+        if self._constrained is None:
+            self.a_tilde[:] = self.qp.solve(self._a_mat, self._b_vec)
+            self.qp_fallback = self.qp.fallback
+            return
+        # the closed chain's own rows (constrained.py): the arm torques per unit activation and
+        # at zero activation (eq 5, 31), the active force linearised about the current one
+        bank, (slope, offset, torque, torque0) = self.bank, self._torque_maps
+        torque_maps(
+            bank.a, bank.k_f, bank.v_m, bank.params, bank.f_p, self.paths.dl_dq,
+            self.n_per_arm, slope, offset, torque, torque0,
+        )  # fmt: skip
+        releasing = tuple(h.state == "releasing" for h in self.regrip.hands)
+        a_mat, b_vec = self._constrained.rows(
+            q_s, v_s, self._con, (theta_d, rate_d, accel_d), external_wheel_torque,
+            self.controller.hands, releasing, torque, torque0,
+        )  # fmt: skip
+        qp = self._qps.get(len(b_vec))
+        if qp is None:
+            p = self.params
+            weights = self.qp.weights if p.volume_weighted else None
+            qp = ActivationQP(
+                len(self.muscle_names), len(b_vec), weights, p.min_activation, p.qp_solver
+            )
+            self._qps[len(b_vec)] = qp
+        self.qp = qp
+        self.a_tilde[:] = qp.solve(a_mat, b_vec)
+        self.qp_fallback = qp.fallback
+        self.grip_force[:] = self._constrained.predicted_grip_force(self.a_tilde)
 
     def step(self, dt: float, external_wheel_torque: float) -> float:
         """One body step of dt [s]: excitation, activation, contraction, constrained multibody.

@@ -21,7 +21,7 @@ from drivermodel.errors import InputError
 TENDON_MODELS = {"rigid": 0, "elastic": 1}  # muscles.py
 ACTIVATION_MODELS = {"paper": 0, "thelen": 1, "zajac": 2}  # muscle_curves.activation_kernel
 TASK_SPACES = {"hand": 0, "rim": 1}  # control.py
-CONTROL_LAWS = ("cmc", "simplified")  # control.py
+CONTROL_LAWS = ("cmc", "simplified", "constrained")  # control.py, constrained.py
 QP_SOLVERS = ("dual_newton", "piqp")  # qp.ActivationQP(solver=...)
 MUSCLE_PATHS = {"geometry": 0, "table": 1}  # step.IC_PATHS
 REGRIP_STRATEGIES = ("none", "hand_over_hand", "push_pull")  # regrip.py
@@ -91,7 +91,9 @@ class BodyParams:
     eps0_muscle: float = 0.6  # arm26 FmaxMuscleStrain
     eps0_tendon: float = 0.033  # arm26 FmaxTendonStrain
     # --- control
-    control_law: str = "cmc"  # "cmc" (eq 17-29) | "simplified" (eq 33-34)
+    # "cmc" (eq 17-29, per arm, the wheel as an augmented object) | "simplified" (eq 33-34) |
+    # "constrained" (default: eq 25 on the closed chain's own dynamics, constrained.py)
+    control_law: str = "constrained"
     task_space: str = "hand"  # "hand" (2-D hand position) | "rim" (1-D arc, posture null space)
     k_x: float = 100.0  # [1/s^2] task stiffness (OpenSim CMC kp)
     k_v: float = 20.0  # [1/s] task damping (OpenSim CMC kv = 2 sqrt(kp))
@@ -151,6 +153,14 @@ def check_body_params(p: BodyParams, file: object = None) -> None:
                 _one_of(ACTIVATION_MODELS),
             ),
             ("control_law", p.control_law in CONTROL_LAWS, _one_of(CONTROL_LAWS)),
+            *(
+                (
+                    name,
+                    p.control_law != "constrained" or getattr(p, name) == 1.0,
+                    "1 with control_law = 'constrained' (an exact internal model)",
+                )
+                for name in ("lambda_scale", "mu_scale", "p_scale")
+            ),
             ("task_space", p.task_space in TASK_SPACES, _one_of(TASK_SPACES)),
             ("qp_solver", p.qp_solver in QP_SOLVERS, _one_of(QP_SOLVERS)),
             ("muscle_paths", p.muscle_paths in MUSCLE_PATHS, _one_of(MUSCLE_PATHS)),
@@ -169,6 +179,11 @@ def check_body_params(p: BodyParams, file: object = None) -> None:
                 "regrip",
                 p.regrip == "none" or (p.two_hands and p.task_space == "hand"),
                 "'none' unless two_hands and task_space = 'hand' (a free hand needs the 2-D task)",
+            ),
+            (
+                "control_law",
+                p.control_law != "constrained" or p.task_space == "hand",
+                "'cmc' or 'simplified' with task_space = 'rim' ('constrained' has no task space)",
             ),
         )
         bad = next(((name, accepted) for name, ok, accepted in checks if not ok), None)

@@ -57,7 +57,9 @@ class RegripParams:
 
     joint_margin: float = 0.0873  # [rad] planned postures stay this far inside Arm26's ranges
     arc_margin: float = 0.12  # [rad] of rim: grasp this far inside the arc's trailing end
-    half_margin: float = 0.10  # [rad] push-pull: a hand keeps this far from 12 and 6 o'clock
+    # [rad] push-pull: a hand keeps this far from 12 and 6 o'clock (a released hand carries
+    # on with the rim, up to ~0.14 rad at 1.4 rad/s of wheel, before its reach turns it back)
+    half_margin: float = 0.20
     # [s] load ramp before a release and after a grasp (0.04 s with the earlier, stronger
     # shoulder muscles; with Holzbaur's DELT3/PECM1 a grasp at a crossed-over posture could
     # not take its share of a lagging wheel's catch-up that fast: body README, "Regrip")

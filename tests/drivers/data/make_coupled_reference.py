@@ -47,6 +47,9 @@ GEOMETRY = {"driver.params.body.muscle_paths": "geometry"}
 #: the task the references were written with: the wheel error handed to the arms unsaturated
 #: (``task_error_max`` above pi; the default saturates it at 1 rad since 2026-12-25)
 UNSATURATED = {"driver.params.body.task_error_max": 1e6}
+#: the control law the references were written with: the per-arm task law (``cmc``, the
+#: default until the closed-chain ``constrained`` law became it, 2026-12-25)
+PER_ARM = {"driver.params.body.control_law": "cmc"}
 
 
 def trace(name: str, extra: dict | None = None) -> pd.DataFrame:
@@ -66,5 +69,7 @@ def trace(name: str, extra: dict | None = None) -> pd.DataFrame:
 if __name__ == "__main__":
     for case in CASES:
         out = HERE / f"coupled_reference_{case}.csv.gz"
-        trace(case, {**GEOMETRY, **UNSATURATED}).to_csv(out, index=False, float_format="%.17g")
+        trace(case, {**GEOMETRY, **UNSATURATED, **PER_ARM}).to_csv(
+            out, index=False, float_format="%.17g"
+        )
         print(out)
