@@ -73,6 +73,8 @@ BASE = {
     "run.seed": 1,
     "output.ssm": False,
     "driver.params.preset": "conservative-strong",
+    # the body's default law (the scenario pins the paper's per-arm law for its findings)
+    "driver.params.body.control_law": "constrained",
 }
 CASES = {"turn": BASE, "controlled": {**BASE, "driver.params.cognition": {"theta": 100.0}}}
 #: cheaper rates, reported beside the default (not used for ``rtf``): their speed, and what
@@ -83,8 +85,15 @@ VARIANTS = {
     # the default rates, the muscle paths from the wrap geometry at every body step (the
     # default until 2026-12-24; the default reads them from body/paths.py's ``path_table``)
     "muscle_paths_geometry": {"driver.params.body.muscle_paths": "geometry"},
+    # the paper's per-arm control law (coupled_twoway.toml's own), at the default rates
+    "control_law_cmc": {"driver.params.body.control_law": "cmc"},
 }
-ACCURACY_RUN = {"run.seed": 6, "run.duration": 30.0, "output.ssm": False}
+ACCURACY_RUN = {
+    "run.seed": 6,
+    "run.duration": 30.0,
+    "output.ssm": False,
+    "driver.params.body.control_law": "constrained",
+}
 
 
 TIGHT_LEFT = REPO / "scenarios" / "coupled_allway_default_left.toml"

@@ -128,7 +128,6 @@ class Body(Hands):
             else None
         )
         self._qps = {rows: self.qp}  # per number of rows (the constrained law's)
-        self.grip_force = np.zeros(self.n_arms)  # [N] constrained law: each hand's, predicted
         n = len(self.muscle_names)
         self._torque_maps = (  # constrained law: scratch of ``constrained.torque_maps``
             np.zeros(n),
@@ -324,7 +323,14 @@ class Body(Hands):
         self.qp = qp
         self.a_tilde[:] = qp.solve(a_mat, b_vec)
         self.qp_fallback = qp.fallback
-        self.grip_force[:] = self._constrained.predicted_grip_force(self.a_tilde)
+
+    @property
+    def grip_force(self) -> np.ndarray:
+        """[N] per hand, the grip force the last control step's activations give (the
+        constrained law's prediction; 0 for a free hand; NaN under the other laws)."""
+        if self._constrained is None:
+            return np.full(self.n_arms, np.nan)
+        return self._constrained.predicted_grip_force(self.a_tilde)
 
     def step(self, dt: float, external_wheel_torque: float) -> float:
         """One body step of dt [s]: excitation, activation, contraction, constrained multibody.
