@@ -62,6 +62,30 @@ def _run_one(job: tuple[str, dict, str]) -> dict:
     return run_scenario(load_scenario(scenario, over), out).summary
 
 
+def complete_run_folder(run_dir: Path) -> None:
+    """The traces and geometry of the run-folder contract (``sim.run_files``) beside a
+    hand-written ``summary.json``: two ego samples, one foe sample, one lane, one conflict
+    zone and the reference path, the smallest folder every reader accepts."""
+    import json
+
+    import pandas as pd
+
+    pd.DataFrame(
+        {"t": [0.0, 0.1], "phase": ["waiting", "turning"], "x": [0.0, 0.1], "y": [0.0, 0.0],
+         "psi": [0.0, 0.0], "speed": [0.0, 1.0]}
+    ).to_parquet(run_dir / "timeseries.parquet")  # fmt: skip
+    pd.DataFrame(
+        {"t": [0.0], "id": ["f0"], "x": [5.0], "y": [5.0], "psi": [0.0], "speed": [1.0],
+         "length": [5.0], "width": [1.8]}
+    ).to_parquet(run_dir / "foes.parquet")  # fmt: skip
+    geometry = {
+        "lanes": {"a_0": [[-10.0, 0.0], [10.0, 0.0]]},
+        "conflict_zones": [{"id": "z0", "polygon": [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]}],
+        "reference_path": [[0.0, 0.0], [10.0, 0.0]],
+    }
+    (run_dir / "geometry.json").write_text(json.dumps(geometry))
+
+
 def synthetic_folder(out: Path, n: int = 6) -> list[dict]:
     """A batch folder as ``drivermodel batch`` leaves it: plan.json, run folders (their
     ``summary.json``, hand-written), summary table."""

@@ -21,13 +21,19 @@ from drivermodel.errors import InputError
 
 #: [bytes] the largest text input file read (a scenario is ~3 kB, the fit data ~50 kB)
 MAX_TEXT_BYTES = 64 * 2**20
+#: [bytes] the largest table read from a results folder (a 60 s run's densest time series,
+#: every control step, is ~5 MB; a batch's summary table of 10,000 runs ~10 MB)
+MAX_TABLE_BYTES = 1024 * 2**20
 #: deepest nesting of arrays and inline tables accepted in a TOML file (the shipped ones: 3)
 MAX_TOML_DEPTH = 64
 
 
-def check_regular_file(path: str | Path, what: str, field: str = "", value: Any = None) -> Path:
-    """``path`` if it is an existing regular file (a symlink to one is fine), else an
-    :class:`InputError` naming ``what`` it should be. Never opens the file."""
+def check_regular_file(
+    path: str | Path, what: str, field: str = "", value: Any = None, limit: int = MAX_TEXT_BYTES
+) -> Path:
+    """``path`` if it is an existing regular file (a symlink to one is fine) of at most
+    ``limit`` bytes, else an :class:`InputError` naming ``what`` it should be. Never opens
+    the file."""
     path = Path(path)
     shown = str(path) if value is None else value
     try:
@@ -37,26 +43,29 @@ def check_regular_file(path: str | Path, what: str, field: str = "", value: Any 
     if not stat.S_ISREG(st.st_mode):
         kind = "a folder" if stat.S_ISDIR(st.st_mode) else "not a regular file"
         raise InputError(path, field, shown, f"a regular {what} file (this is {kind})")
-    if st.st_size > MAX_TEXT_BYTES:
+    if st.st_size > limit:
         raise InputError(
-            path, field, shown, f"a {what} of at most {MAX_TEXT_BYTES >> 20} MB ({st.st_size} B)"
+            path, field, shown, f"a {what} of at most {limit >> 20} MB ({st.st_size} B)"
         )
     return path
 
 
-def read_bytes(path: str | Path, what: str, field: str = "", value: Any = None) -> bytes:
-    """The bytes of a regular input file (see :func:`check_regular_file`)."""
-    path = check_regular_file(path, what, field, value)
+def read_bytes(
+    path: str | Path, what: str, field: str = "", value: Any = None, limit: int = MAX_TEXT_BYTES
+) -> bytes:
+    """The bytes of a regular input file of at most ``limit`` bytes (see
+    :func:`check_regular_file`)."""
+    path = check_regular_file(path, what, field, value, limit)
     try:
         # O_NONBLOCK: were it swapped for a FIFO after the check, open would not block
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
         with os.fdopen(fd, "rb") as f:
-            data = f.read(MAX_TEXT_BYTES + 1)
+            data = f.read(limit + 1)
     except OSError as err:
         shown = str(path) if value is None else value
         raise InputError(path, field, shown, f"cannot read this {what} ({err.strerror})") from None
-    if len(data) > MAX_TEXT_BYTES:
-        raise InputError(path, field, str(path), f"a {what} of at most {MAX_TEXT_BYTES >> 20} MB")
+    if len(data) > limit:
+        raise InputError(path, field, str(path), f"a {what} of at most {limit >> 20} MB")
     return data
 
 
@@ -72,6 +81,48 @@ def read_text(path: str | Path, what: str, field: str = "", value: Any = None) -
             data[err.start : err.start + 1],
             f"a UTF-8 text file (byte {err.start} is not UTF-8; save the file as UTF-8)",
         ) from None
+
+
+def read_json(path: str | Path, what: str, kind: type | None = dict) -> Any:
+    """A JSON file of a results folder (a run's ``summary.json``, ``geometry.json``, a batch's
+    ``plan.json``), read safely (:func:`read_text`): an empty, truncated or non-JSON file, or
+    (``kind``) one whose top level is not a ``kind`` (default a JSON object), is an
+    :class:`InputError` naming the file and what is wrong."""
+    import json
+
+    text = read_text(path, what)
+    if not text.strip():
+        raise InputError(path, "", None, f"a {what} in JSON (the file is empty)")
+    try:
+        data = json.loads(text)
+    except ValueError as err:
+        where = f"line {err.lineno} column {err.colno}: " if hasattr(err, "lineno") else ""
+        why = getattr(err, "msg", "not JSON")
+        raise InputError(path, "", None, f"a {what} in JSON ({where}{why})") from None
+    except RecursionError:
+        raise InputError(path, "", None, f"a {what} in JSON nested less deeply") from None
+    if kind is not None and not isinstance(data, kind):
+        words = {dict: "a JSON object", list: "a JSON array"}.get(kind, kind.__name__)
+        raise InputError(path, "", None, f"a {what}: {words} (this is a {type(data).__name__})")
+    return data
+
+
+def read_parquet(path: str | Path, what: str, columns: list[str] | None = None) -> Any:
+    """A Parquet table of a results folder as a pandas DataFrame, read safely (a regular file
+    of at most :data:`MAX_TABLE_BYTES`): an empty, truncated or otherwise unreadable file, or
+    one without the ``columns`` asked for, is an :class:`InputError` naming the file."""
+    import io as _io
+
+    import pandas as pd
+
+    data = read_bytes(path, what, limit=MAX_TABLE_BYTES)
+    if not data:
+        raise InputError(path, "", None, f"a readable {what} in Parquet (the file is empty)")
+    try:
+        return pd.read_parquet(_io.BytesIO(data), columns=columns)
+    except Exception as err:  # ArrowInvalid, OSError, KeyError, ...: whatever a damaged file raises
+        why = str(err).strip().splitlines()[0][:120] if str(err).strip() else type(err).__name__
+        raise InputError(path, "", None, f"a readable {what} in Parquet ({why})") from None
 
 
 def _depth(text: str) -> int:
@@ -201,4 +252,27 @@ def writable_folder(path: str | Path, option: str = "--out") -> Path:
         probe.unlink()
     except OSError as err:
         raise InputError(None, option, str(path), f"a writable folder ({err.strerror})") from None
+    return path
+
+
+def check_output_file(path: str | Path, option: str) -> Path:
+    """``path`` as a file a command may write (a check, nothing is left behind): not a
+    folder, and its nearest existing parent folder writable (a probe file is created there
+    and removed at once), else an :class:`InputError` on ``option``. Called before a command
+    writes anything, so a refused output leaves no other output behind."""
+    path = Path(path)
+    if path.is_dir():
+        raise InputError(None, option, str(path), "a file name (this is a folder)")
+    parent = path.parent
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise InputError(None, option, str(path), f"a file in a folder ({parent} is a file)")
+    probe = parent / f".write-probe-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+    try:
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as err:
+        why = err.strerror or type(err).__name__
+        raise InputError(None, option, str(path), f"a file in a writable folder ({why})") from None
     return path

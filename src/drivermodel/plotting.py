@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
@@ -12,19 +11,31 @@ import pandas as pd
 from drivermodel.errors import InputError
 from drivermodel.metrics.outcome import collision_text, control_lost_text, shown_status
 
+#: the figure formats ``plot_run`` writes (``--out``'s suffix)
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
+
 
 def load_run(run_dir: str | Path) -> tuple[dict, pd.DataFrame, pd.DataFrame, dict]:
-    """(summary, timeseries, foes, geometry) of a run folder."""
+    """(summary, timeseries, foes, geometry) of a run folder, each file read and checked
+    (:func:`drivermodel.sim.run_files.read_run`: a damaged file is one InputError line)."""
+    from drivermodel.sim.run_files import RUN_FILES, read_run
+
     run_dir = Path(run_dir)
-    need = ("summary.json", "timeseries.parquet", "foes.parquet", "geometry.json")
-    for name in need:
-        if not (run_dir / name).is_file():
+    if not run_dir.is_dir():
+        raise InputError(run_dir, "folder", "<missing>", "a run folder written by drivermodel run")
+    for name in RUN_FILES:
+        if not (run_dir / name).exists():
             raise InputError(run_dir, name, "<missing>", "a run folder written by drivermodel run")
-    summary = json.loads((run_dir / "summary.json").read_text())
-    ts = pd.read_parquet(run_dir / "timeseries.parquet")
-    foes = pd.read_parquet(run_dir / "foes.parquet")
-    geometry = json.loads((run_dir / "geometry.json").read_text())
-    return summary, ts, foes, geometry
+    return tuple(read_run(run_dir))  # type: ignore[return-value]
+
+
+def check_figure_path(out: str | Path) -> Path:
+    """``out`` if its suffix is a figure format :func:`plot_run` writes, else an InputError."""
+    out = Path(out)
+    if out.suffix.lower() not in FIGURE_SUFFIXES:
+        accepted = "a figure file ending in " + ", ".join(FIGURE_SUFFIXES)
+        raise InputError(None, "--out", str(out), accepted)
+    return out
 
 
 def plot_run(run_dir: str | Path, out: str | Path | None = None) -> Path:
@@ -32,7 +43,7 @@ def plot_run(run_dir: str | Path, out: str | Path | None = None) -> Path:
     import matplotlib.pyplot as plt
 
     run_dir = Path(run_dir)
-    out = Path(out) if out is not None else run_dir / "run.png"
+    out = check_figure_path(out) if out is not None else run_dir / "run.png"
     fig = run_figure(run_dir)
     fig.savefig(out, dpi=110)
     plt.close(fig)

@@ -12,7 +12,15 @@ import time
 import pandas as pd
 import pytest
 
-from _support import BATCH_BASE, REPO, batch_file, cli_env, one_line, synthetic_folder
+from _support import (
+    BATCH_BASE,
+    REPO,
+    batch_file,
+    cli_env,
+    complete_run_folder,
+    one_line,
+    synthetic_folder,
+)
 from drivermodel.batch import load_batch, run_batch
 from drivermodel.batch.spec import MAX_RUNS, RESERVED
 from drivermodel.batch.store import LOCK_NAME, batch_lock, write_summary
@@ -211,10 +219,7 @@ def test_odd_out_and_unreachable_scheduler_are_one_line(tmp_path, capsys):
 def test_report_on_damaged_run_folders_warns_and_lists_them(tmp_path, capsys):
     synthetic_folder(tmp_path)
     for i in range(6):  # complete the run folders the report reads
-        d = tmp_path / "runs" / f"r{i}"
-        pd.DataFrame({"t": [0.0]}).to_parquet(d / "timeseries.parquet")
-        pd.DataFrame({"t": [0.0]}).to_parquet(d / "foes.parquet")
-        (d / "geometry.json").write_text("{}")
+        complete_run_folder(tmp_path / "runs" / f"r{i}")
     assert cli_main(["report", str(tmp_path)]) == 0
     assert "warning" not in capsys.readouterr().err
     (tmp_path / "runs" / "r1" / "timeseries.parquet").write_bytes(b"garbage")
@@ -226,4 +231,5 @@ def test_report_on_damaged_run_folders_warns_and_lists_them(tmp_path, capsys):
     assert "warning: 2 finished run folder(s) missing or damaged" in err
     text = (tmp_path / "report" / "report.html").read_text()
     assert "Damaged run folders" in text
-    assert "runs/r1/timeseries.parquet: ArrowInvalid" in text and "no folder runs/r2" in text
+    assert "runs/r1/timeseries.parquet: a readable run trace in Parquet" in text
+    assert "no folder runs/r2" in text

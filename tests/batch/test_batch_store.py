@@ -103,4 +103,5 @@ def test_summary_table_types_labels_and_missing_runs(tmp_path):
     df = summary_table(tmp_path, plan)
     assert df.loc[0, "swing_width"] == 0.3 and df.loc[0, "min_ttc"] == float("inf")
     # a folder that is not a run: the error is recorded, the table is still written
-    assert df.loc[1, "metrics_error"].startswith("FileNotFoundError")
+    error = df.loc[1, "metrics_error"]
+    assert "runs/b/" in error and "cannot read" in error and "No such file" in error

@@ -10,7 +10,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from _support import REPO, one_line, synthetic_folder, tree
+from _support import REPO, complete_run_folder, one_line, synthetic_folder, tree
 from drivermodel.batch.store import write_summary
 from drivermodel.cli import main as cli_main
 from drivermodel.errors import InputError
@@ -184,9 +184,7 @@ def test_a_boolean_that_is_text_in_the_summary_table_is_refused(tmp_path, capsys
 def test_a_boolean_that_is_text_in_a_run_summary_makes_the_run_damaged(tmp_path, capsys):
     synthetic_folder(tmp_path)
     for d in (tmp_path / "runs").iterdir():  # complete the run folders the report reads
-        pd.DataFrame({"t": [0.0]}).to_parquet(d / "timeseries.parquet")
-        pd.DataFrame({"t": [0.0]}).to_parquet(d / "foes.parquet")
-        (d / "geometry.json").write_text("{}")
+        complete_run_folder(d)
     path = tmp_path / "runs" / "r2" / "summary.json"
     summary = json.loads(path.read_text())
     path.write_text(json.dumps(summary | {"collision_sumo": "no"}))

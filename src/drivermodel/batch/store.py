@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from drivermodel.errors import InputError
-from drivermodel.io import atomic_write_bytes
+from drivermodel.io import atomic_write_bytes, read_json
 from drivermodel.sim.run_folder import (
     DAMAGED,
     LABEL_FIELDS,
@@ -69,9 +69,10 @@ def run_status(runs_dir: Path, run_id: str) -> str | None:
     """The recorded status of a run, or None if it has no (readable) run folder."""
     try:
         path = runs_dir / check_run_id(run_id, runs_dir) / "summary.json"
-        return json.loads(path.read_text()).get("status")
-    except (OSError, ValueError, AttributeError):  # AttributeError: not a JSON object
+        status = read_json(path, "run summary").get("status")
+    except InputError:  # missing, not a regular file, too large, not a JSON object
         return None
+    return status if isinstance(status, str) else None
 
 
 LOCK_NAME = ".batch.lock"
@@ -149,14 +150,17 @@ def ensure_metrics(run_dir: Path, summary: dict[str, Any]) -> dict[str, Any]:
     if summary.get("status") not in FINISHED or _METRIC_KEY in summary:
         return {}
     path = run_dir / "metrics.json"
-    try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
-        pass
+    if path.exists():
+        try:
+            return read_json(path, "run's metrics")
+        except InputError:
+            pass  # damaged: computed again
     from drivermodel.metrics import metrics_from_run_dir
 
     try:
         metrics = metrics_from_run_dir(run_dir)
+    except InputError as err:  # a file missing or damaged: which, and what is wrong
+        return {"metrics_error": err.one_line()[:500]}
     except Exception as err:  # a broken run folder must not break the table
         return {"metrics_error": f"{type(err).__name__}: {err}".splitlines()[0]}
     # non-finite values as JSON null/strings would be ambiguous: keep them as floats
@@ -195,12 +199,14 @@ def summary_table(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
     for entry in plan:
         run_id = entry["run_id"]
         path = batch_run_dir(out, run_id, out / "plan.json") / "summary.json"
-        try:
-            raw = json.loads(path.read_text())
-        except (OSError, ValueError):
+        if not path.exists():
             raw = {"run_id": run_id, "status": "missing"}
-        if not isinstance(raw, dict):
-            raw = {"run_id": run_id, "status": DAMAGED, "message": f"{path}: not a JSON object"}
+        else:
+            try:
+                raw = read_json(path, "run summary")
+            except InputError as err:  # empty, truncated, not JSON, not an object, a FIFO
+                message = err.one_line().replace(str(path), f"{RUNS_DIR}/{run_id}/summary.json")
+                raw = {"run_id": run_id, "status": DAMAGED, "message": message[:500]}
         bad = wrong_field(raw)
         if bad is not None:  # e.g. collision_sumo = "no": not read as anything
             field_, value, words = bad
@@ -246,13 +252,7 @@ def write_summary(out: Path, plan: list[dict[str, Any]]) -> pd.DataFrame:
 def read_plan(out: Path) -> list[dict[str, Any]]:
     """The plan of a batch folder (``plan.json``), or an :class:`InputError` if it is damaged."""
     path = out / "plan.json"
-    try:
-        plan = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError) as err:
-        why = err.strerror if isinstance(err, OSError) else "not valid JSON"
-        raise InputError(
-            path, "", None, f"the plan of a batch folder, written by drivermodel batch ({why})"
-        ) from None
+    plan = read_json(path, "plan of a batch folder, written by drivermodel batch", kind=list)
     ok = isinstance(plan, list) and all(
         isinstance(e, dict)
         and isinstance(e.get("run_id"), str)

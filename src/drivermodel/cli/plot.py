@@ -15,10 +15,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def main(args: argparse.Namespace) -> int:
     from drivermodel.metrics.outcome import control_lost_text, shown_status
-    from drivermodel.plotting import load_run, plot_run
+    from drivermodel.plotting import check_figure_path, load_run, plot_run
 
-    out = plot_run(args.run_dir, args.out)
+    if args.out is not None:
+        check_figure_path(args.out)
     summary = load_run(args.run_dir)[0]
+    out = plot_run(args.run_dir, args.out)
     lost = control_lost_text(summary)
     print(f"wrote {out}: {shown_status(summary)}{' (' + lost + ')' if lost else ''}")
     return 0

@@ -52,19 +52,29 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from drivermodel.errors import InputError
-    from drivermodel.view import check_run_dir, write_view
+    import math
 
+    from drivermodel.errors import InputError
+    from drivermodel.io import check_output_file
+    from drivermodel.view import check_run_dir, write_view
+    from drivermodel.view.data import MAX_FPS
+    from drivermodel.view.html import VIEW_NAME
+    from drivermodel.view.video import MAX_VIDEO_FPS
+
+    # every option is checked before anything is written
     run_dir = check_run_dir(args.run_dir)
-    if not (args.fps > 0):
-        raise InputError(None, "--fps", args.fps, "a number > 0")
+    if not (math.isfinite(args.fps) and 0 < args.fps <= MAX_FPS):
+        raise InputError(None, "--fps", args.fps, f"a number in (0, {MAX_FPS:g}] [frames/s]")
+    check_output_file(args.out if args.out is not None else run_dir / VIEW_NAME, "--out")
     video = None
     if args.video is not None:
         video = run_dir / "view.mp4" if args.video is True else Path(args.video)
         if video.suffix.lower() not in (".mp4", ".gif"):
             raise InputError(video, "--video", video.suffix or video.name, "a .mp4 or .gif file")
-        if not (args.video_fps > 0):
-            raise InputError(None, "--video-fps", args.video_fps, "a number > 0")
+        if not (math.isfinite(args.video_fps) and 0 < args.video_fps <= MAX_VIDEO_FPS):
+            accepted = f"a number in (0, {MAX_VIDEO_FPS:g}] [frames/s]"
+            raise InputError(None, "--video-fps", args.video_fps, accepted)
+        check_output_file(video, "--video")
     if args.sumo_replay and not (run_dir / "sumo" / "fcd.xml").is_file():
         raise InputError(
             run_dir, "sumo/fcd.xml", "<missing>", "for --sumo-replay, a run with output.fcd = true"

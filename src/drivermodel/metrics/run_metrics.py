@@ -9,13 +9,12 @@ The definitions are in the docstrings of :mod:`.decision`, :mod:`.conflict`,
 
 from __future__ import annotations
 
-import json
-import tomllib
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from drivermodel.io import read_json, read_parquet, read_toml
 from drivermodel.metrics.conflict import FoeConflict, foe_conflict, occupancy
 from drivermodel.metrics.control import control_lost_metrics
 from drivermodel.metrics.decision import decision_metrics
@@ -154,17 +153,17 @@ def metrics_from_run_dir(
     resolved ``scenario.toml`` (:func:`drivermodel.metrics.road.road_geometry`).
     """
     run_dir = Path(run_dir)
-    summary = json.loads((run_dir / "summary.json").read_text())
-    geometry = json.loads((run_dir / "geometry.json").read_text())
+    summary = read_json(run_dir / "summary.json", "run summary")
+    geometry = read_json(run_dir / "geometry.json", "run geometry")
     if not {"lane_widths", "opposing_lanes"} <= set(geometry) and "exit_edge" in geometry:
-        scenario = tomllib.loads((run_dir / "scenario.toml").read_text())
+        scenario = read_toml(run_dir / "scenario.toml", "resolved scenario")
         net = Path(scenario["network"]["net_file"])
         if net.is_file():
             road = road_geometry(net, scenario["ego"]["approach"], geometry["exit_edge"])
             geometry = road | geometry
     return compute_run_metrics(
-        pd.read_parquet(run_dir / "timeseries.parquet"),
-        pd.read_parquet(run_dir / "foes.parquet"),
+        read_parquet(run_dir / "timeseries.parquet", "run trace"),
+        read_parquet(run_dir / "foes.parquet", "run trace"),
         geometry,
         float(summary["ego_length"]),
         float(summary["ego_width"]),

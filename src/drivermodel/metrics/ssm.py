@@ -10,7 +10,6 @@ differ; the table makes the differences visible per foe rather than hiding them.
 
 from __future__ import annotations
 
-import json
 import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -18,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from drivermodel.io import read_json, read_parquet
 from drivermodel.metrics.params import MetricParams
 from drivermodel.metrics.run_metrics import conflict_table, foe_conflicts
 
@@ -67,10 +67,10 @@ def ssm_crosscheck(
     one foe are reduced to the minimum TTC and PET and the maximum DRAC.
     """
     run_dir = Path(run_dir)
-    summary = json.loads((run_dir / "summary.json").read_text())
-    ts = pd.read_parquet(run_dir / "timeseries.parquet")
-    foes = pd.read_parquet(run_dir / "foes.parquet")
-    geometry = json.loads((run_dir / "geometry.json").read_text())
+    summary = read_json(run_dir / "summary.json", "run summary")
+    ts = read_parquet(run_dir / "timeseries.parquet", "run trace")
+    foes = read_parquet(run_dir / "foes.parquet", "run trace")
+    geometry = read_json(run_dir / "geometry.json", "run geometry")
     _, _, conflicts = foe_conflicts(
         ts.sort_values("t"), foes, geometry, summary["ego_length"], summary["ego_width"], params
     )

@@ -14,9 +14,10 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.errors import InputError
-from drivermodel.io import read_toml
+from drivermodel.io import read_parquet, read_toml
 from drivermodel.metrics.outcome import control_lost
 from drivermodel.metrics.thresholds import SafetyThresholds, thresholds_from
+from drivermodel.sim.run_files import run_problem
 from drivermodel.sim.run_folder import (
     DAMAGED,
     KIND_WORDS,
@@ -29,7 +30,6 @@ from drivermodel.sim.run_folder import (
     field_kind,
     is_kind,
 )
-from drivermodel.view.data import RUN_FILES
 
 #: the statuses of a run that finished (the runs counted in the rates and measures)
 FINISHED = ("ok", "collision")
@@ -88,13 +88,14 @@ def read_batch_folder(batch_dir: Path) -> tuple[pd.DataFrame, list[str]]:
         raise InputError(batch_dir, "summary.parquet", str(table), accepted)
     rebuild = f"rebuild it from the run folders: drivermodel report --rebuild {batch_dir}"
     try:
-        df = pd.read_parquet(table)
-    except Exception as err:  # ArrowInvalid, OSError, ...: whatever a damaged file raises
-        why = str(err).splitlines()[0][:120] if str(err) else type(err).__name__
-        raise InputError(table, "", None, f"a readable summary table ({why}); {rebuild}") from None
+        df = read_parquet(table, "summary table")
+    except InputError as err:  # empty, truncated, not Parquet, too large
+        raise InputError(table, "", None, f"{err.accepted}; {rebuild}") from None
     missing = [c for c in ("run_id", "status") if c not in df.columns]
     if missing:
         raise InputError(table, "", None, f"a summary table with columns {missing} ({rebuild})")
+    if df.empty:
+        raise InputError(table, "rows", 0, f"a summary table with at least one run ({rebuild})")
     _check_run_ids(table, df, rebuild)
     axes: list[str] = []
     if (batch_dir / "plan.json").exists():
@@ -161,12 +162,9 @@ def run_folder(batch_dir: Path, run_id: Any, run_dir: Any = None, file: Any = No
 
 def damaged_runs(batch_dir: Path, df: pd.DataFrame) -> dict[str, str]:
     """run_id -> the problem of each finished run whose folder is missing or has a file that
-    cannot be read (parquet footers and JSON are read; the data are not), and of each run the
-    batch store recorded as "damaged" (a value of the wrong kind in its ``summary.json``)."""
-    import json
-
-    import pyarrow.parquet as pq
-
+    fails its reader (:func:`drivermodel.sim.run_files.run_problem`: the summary and geometry
+    are read and checked, the traces' Parquet schemas; their data are not), and of each run
+    the batch store recorded as "damaged" (a value of the wrong kind in its ``summary.json``)."""
     out: dict[str, str] = {}
     for _, row in df[df["status"] == DAMAGED].iterrows():  # its summary.json, as the store saw
         out[str(row["run_id"])] = str(row.get("message") or "summary.json damaged")
@@ -177,15 +175,7 @@ def damaged_runs(batch_dir: Path, df: pd.DataFrame) -> dict[str, str]:
         if not d.is_dir():
             out[rid] = f"no folder {rel}"
             continue
-        for name in RUN_FILES:
-            f = d / name
-            try:
-                if name.endswith(".parquet"):
-                    pq.read_metadata(f)
-                else:
-                    json.loads(f.read_text(encoding="utf-8"))
-            except Exception as err:  # whatever a damaged file raises
-                why = "missing" if not f.exists() else type(err).__name__
-                out[rid] = f"{rel}/{name}: {why}"
-                break
+        problem = run_problem(d)
+        if problem is not None:
+            out[rid] = problem.replace(str(d), rel)
     return out

@@ -22,7 +22,6 @@ from drivermodel.errors import InputError
 from drivermodel.io import writable_folder
 from drivermodel.metrics.thresholds import SafetyThresholds
 from drivermodel.report.batch_folder import (
-    RUN_FILES,
     damaged_runs,
     read_batch_folder,
     resolve_thresholds,
@@ -36,6 +35,7 @@ from drivermodel.report.out_folder import check_out, mark
 from drivermodel.report.page import PageContent, render_page, summary_table
 from drivermodel.report.tables import group_columns, metrics_table, rates_table
 from drivermodel.report.views import VIEWS_DIR, runs_section, write_views
+from drivermodel.sim.run_files import RUN_FILES
 from drivermodel.sim.run_folder import publish_run_folder
 
 __all__ = [
@@ -131,6 +131,9 @@ def _write(
     """Write the report of a batch's summary table ``df`` into the folder ``out``."""
     rng = np.random.default_rng(seed)
     cols = group_columns(df, axes)
+    # the runs whose folders fail their readers are listed, and their traces not read
+    damaged = damaged_runs(batch_dir, df)
+    readable = df[~df["run_id"].astype(str).isin(damaged)]
     done = risk_runs(df)  # finished and kept the car: the runs of the rates and the ECDFs
     # a column with one value (e.g. one scenario) groups nothing: keep it out of the labels
     shown = [c for c in cols if df[c].nunique(dropna=False) > 1] or cols[:1]
@@ -149,9 +152,9 @@ def _write(
         if not comparisons.empty
         else set()
     )
-    gaps = batch_gaps(batch_dir, df, cols)
+    gaps = batch_gaps(batch_dir, readable, cols)
     gaps_merged = merge_identical(gaps, cols)
-    hcm, hcm_text = hcm_reference(batch_dir, df)
+    hcm, hcm_text = hcm_reference(batch_dir, readable)
     cg, curves = (
         critical_gap_table(gaps_merged, cols, rng, hcm, n_boot_gaps, shown)
         if not gaps.empty
@@ -174,11 +177,10 @@ def _write(
         pet = pd.to_numeric(done["min_pet"], errors="coerce")
         if np.isfinite(pet).any():
             chosen = str(done.loc[pet.idxmin(), "run_id"])
-    traj = trajectory_figure(batch_dir, df, out / "fig_trajectories.png", shown, chosen)
+    traj = trajectory_figure(batch_dir, readable, out / "fig_trajectories.png", shown, chosen)
 
     summary, summary_rows = summary_table(rates, cg, metrics, cols, shown, t, n_boot_gaps)
     # each run (and the runs behind each conflict) linked to its viewer
-    damaged = damaged_runs(batch_dir, df)
     problems = write_views(batch_dir, df, out) if views else {}
     page = PageContent(
         batch_dir=batch_dir,

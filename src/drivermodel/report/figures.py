@@ -3,7 +3,6 @@ thresholds, the gap-acceptance curves, and the trajectories zoomed on the juncti
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import matplotlib
@@ -13,8 +12,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from drivermodel.errors import InputError  # noqa: E402
 from drivermodel.report.batch_folder import finished_runs, run_folder  # noqa: E402
 from drivermodel.report.stats import ecdf  # noqa: E402
+from drivermodel.sim.run_files import read_geometry, read_trace  # noqa: E402
 
 _STYLES = ("-", "--", ":", "-.")
 
@@ -158,9 +159,11 @@ def acceptance_figure(curves: list[dict], path: Path) -> Path | None:
 
 
 def _read(run: Path, name: str, columns: list[str]) -> pd.DataFrame | None:
+    """A run's trace's ``columns`` (:func:`drivermodel.sim.run_files.read_trace`), or None
+    if the file fails its reader (the run is listed as damaged by the report)."""
     try:
-        return pd.read_parquet(run / name, columns=columns)
-    except (OSError, ValueError, KeyError):
+        return read_trace(run, name, columns)
+    except InputError:
         return None
 
 
@@ -193,7 +196,10 @@ def trajectory_figure(
         if ts is None:
             continue
         if geometry is None and (run / "geometry.json").is_file():
-            geometry = json.loads((run / "geometry.json").read_text())
+            try:
+                geometry = read_geometry(run)
+            except InputError:
+                pass
         moving = ts[ts["phase"] != "waiting"]
         if len(moving) < 2:
             continue

@@ -4,12 +4,13 @@ bootstrap CIs, the acceptance curve, and the HCM base critical gap of the moveme
 from __future__ import annotations
 
 import math
-import tomllib
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from drivermodel.errors import InputError
+from drivermodel.io import read_toml
 from drivermodel.report.batch_folder import finished_runs, run_folder
 from drivermodel.report.critical_gap import (
     HCM_CRITICAL_GAP,
@@ -31,12 +32,12 @@ def hcm_reference(batch_dir: Path, summary: pd.DataFrame) -> tuple[float, str]:
     for _, row in done.iterrows():
         try:
             run = run_folder(batch_dir, row["run_id"], row.get("run_dir"))
-            sc = tomllib.loads((run / "scenario.toml").read_text())
-        except (OSError, ValueError):
+            sc = read_toml(run / "scenario.toml", "resolved scenario")
+            variant = sc.get("network", {}).get("variant")
+            approach = sc.get("ego", {}).get("approach")
+            turn = sc.get("ego", {}).get("turn")
+        except (InputError, AttributeError):  # unreadable, or not tables as a run writes them
             continue
-        variant = sc.get("network", {}).get("variant")
-        approach = sc.get("ego", {}).get("approach")
-        turn = sc.get("ego", {}).get("turn")
         if variant == "twoway_stop" and turn == "left":
             if approach in _TWOWAY_MINOR:
                 v = HCM_CRITICAL_GAP["minor_left"]

@@ -38,6 +38,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from drivermodel.errors import InputError
 from drivermodel.metrics.decision import decision_metrics
 from drivermodel.metrics.params import MetricParams
 from drivermodel.metrics.run_metrics import clean_timeseries
@@ -135,16 +136,16 @@ def batch_gaps(batch_dir: Path, summary: pd.DataFrame, group_cols: list[str]) ->
     """Offered gaps of every finished run of a batch: one row per gap, with the run's id,
     seed and group columns. Runs whose time series cannot be read are left out (their count is
     in the ``attrs["unreadable"]`` of the result)."""
-    import json
+    from drivermodel.sim.run_files import read_geometry, read_trace
 
     done = finished_runs(summary)
     frames, unreadable = [], 0
     for _, row in done.iterrows():
         run = run_folder(Path(batch_dir), row["run_id"], row.get("run_dir"))
         try:
-            ts = pd.read_parquet(run / "timeseries.parquet")
-            geometry = json.loads((run / "geometry.json").read_text())
-        except (OSError, ValueError):
+            ts = read_trace(run, "timeseries.parquet")
+            geometry = read_geometry(run)
+        except InputError:
             unreadable += 1
             continue
         g = offered_gaps(ts, geometry).gaps

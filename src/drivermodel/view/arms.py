@@ -15,12 +15,14 @@ from __future__ import annotations
 
 import math
 import re
-import tomllib
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
+
+from drivermodel.errors import InputError
+from drivermodel.io import read_toml
 
 #: hand tags of the body (right arm first, as the multibody builds them)
 SIDES = {"r": ("right", 1), "l": ("left", -1)}
@@ -70,14 +72,14 @@ def run_body_params(run_dir: Path) -> tuple[Any, str]:
     from drivermodel.body.params import BodyParams
 
     try:
-        scen = tomllib.loads((run_dir / "scenario.toml").read_text())
+        scen = read_toml(run_dir / "scenario.toml", "resolved scenario")
         driver = scen.get("driver", {})
         if driver.get("name") == "coupled":
             from drivermodel.drivers.coupled_params import CoupledParams
 
             cp = CoupledParams.model_validate(driver.get("params", {}))
             return cp.body_params(float(scen["rates"]["control_step"])), "the run's scenario"
-    except (OSError, KeyError, ValueError, TypeError) as err:
+    except (InputError, KeyError, ValueError, TypeError, AttributeError) as err:
         return BodyParams(two_hands=True), f"defaults (scenario.toml unreadable: {err})"
     return BodyParams(two_hands=True), "BodyParams defaults"
 

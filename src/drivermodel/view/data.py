@@ -9,7 +9,6 @@ the viewer shows is one the run recorded. Numbers are rounded to what a screen c
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Any
@@ -24,15 +23,12 @@ from drivermodel.metrics.outcome import (
     control_lost_text,
     shown_status,
 )
+from drivermodel.sim.run_files import RUN_FILES
 from drivermodel.view.events import PET_EVENT_MAX, TTC_EVENT_MAX, conflict_events
 from drivermodel.view.events import pet_time as pet_time  # re-exported
 
-#: the files of a run folder the viewer reads (the README's run-folder contract)
-RUN_FILES = ("summary.json", "timeseries.parquet", "foes.parquet", "geometry.json")
 EXPECTED = "a run folder written by `drivermodel run` (" + ", ".join(RUN_FILES) + ")"
 
-#: columns the viewer cannot do without (the ego's time and pose)
-REQUIRED_COLUMNS = ("t", "phase", "x", "y", "psi", "speed")
 #: time series shown by the decision panel and the readouts: column -> decimals kept
 SERIES_DECIMALS = {
     "speed": 3,
@@ -56,6 +52,8 @@ SERIES_DECIMALS = {
 }
 #: flags (0/1 per frame)
 FLAG_COLUMNS = ("go", "right_of_way", "attending", "qp_fallback")
+#: [frames/s] the highest display rate (the densest traces record every 1 ms body step)
+MAX_FPS = 1000.0
 #: gap TTA shown up to this [s] (the evidence is capped far below it; inf = no road user)
 TTA_DISPLAY_CAP = 30.0
 
@@ -65,8 +63,8 @@ def check_run_dir(run_dir: str | Path) -> Path:
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
         raise InputError(run_dir, "folder", "<missing>", EXPECTED)
-    for name in RUN_FILES:
-        if not (run_dir / name).is_file():
+    for name in RUN_FILES:  # one that is there but not a regular file: its reader says so
+        if not (run_dir / name).exists():
             raise InputError(run_dir, name, "<missing>", EXPECTED)
     return run_dir
 
@@ -157,10 +155,12 @@ def _geometry_payload(geometry: dict) -> dict[str, Any]:
 
 def _read_run(run_dir: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame, dict, pd.DataFrame]:
     """A finished run's summary, time series as recorded, foes, geometry and the time series
-    with an ego pose (:func:`~drivermodel.metrics.run_metrics.clean_timeseries`), checked."""
+    with an ego pose (:func:`~drivermodel.metrics.run_metrics.clean_timeseries`), each file
+    read and checked by :func:`drivermodel.sim.run_files.read_run`."""
     from drivermodel.metrics.run_metrics import clean_timeseries
+    from drivermodel.sim.run_files import read_run, read_summary
 
-    summary = json.loads((run_dir / "summary.json").read_text())
+    summary = read_summary(run_dir)
     if summary.get("status") == "failed":
         raise InputError(
             run_dir,
@@ -169,23 +169,12 @@ def _read_run(run_dir: Path) -> tuple[dict, pd.DataFrame, pd.DataFrame, dict, pd
             "a finished run (status ok or collision); this run failed: "
             + str(summary.get("message", "")),
         )
-    raw = pd.read_parquet(run_dir / "timeseries.parquet")
-    foes = pd.read_parquet(run_dir / "foes.parquet")
-    geometry = json.loads((run_dir / "geometry.json").read_text())
-    missing = [c for c in REQUIRED_COLUMNS if c not in raw.columns]
-    if missing:
-        raise InputError(
-            run_dir / "timeseries.parquet",
-            "columns",
-            missing,
-            "the run-folder contract's columns " + ", ".join(REQUIRED_COLUMNS),
-        )
+    summary, raw, foes, geometry = read_run(run_dir)
     ts = clean_timeseries(raw)
-    if ts.empty:
-        raise InputError(run_dir / "timeseries.parquet", "rows", 0, "samples with an ego pose")
     for key in ("ego_length", "ego_width"):
-        if not isinstance(summary.get(key), int | float):
-            raise InputError(run_dir / "summary.json", key, summary.get(key), "a length [m]")
+        value = summary.get(key)
+        if not (isinstance(value, int | float) and 0 < value < 1e3):
+            raise InputError(run_dir / "summary.json", key, value, "a length [m] in (0, 1000)")
     return summary, raw, foes, geometry, ts
 
 
@@ -320,6 +309,8 @@ def build_payload(run_dir: str | Path, fps: float = 20.0) -> dict[str, Any]:
     """
     from drivermodel.view.arms import arm_payload
 
+    if not (math.isfinite(fps) and 0 < fps <= MAX_FPS):
+        raise InputError(None, "--fps", fps, f"a number in (0, {MAX_FPS:g}] [frames/s]")
     run_dir = check_run_dir(run_dir)
     summary, raw, foes, geometry, ts = _read_run(run_dir)
     ts_t = ts["t"].to_numpy(float)

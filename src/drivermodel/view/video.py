@@ -46,6 +46,10 @@ def video_frames(times: list[float], fps: float) -> np.ndarray:
     return np.clip(np.searchsorted(t, clock + 1e-9, side="right") - 1, 0, len(t) - 1)
 
 
+#: [frames/s] the fastest video written (one frame is drawn per frame of run time)
+MAX_VIDEO_FPS = 60.0
+
+
 def write_video(run_dir: str | Path, out: str | Path, fps: float = 10.0, dpi: int = 80) -> Path:
     """Write the run as a video to ``out`` (``.mp4`` or ``.gif``) at ``fps`` frames per second
     of run time; returns ``out``. Written to a temporary file and renamed, so a failed or
@@ -60,8 +64,8 @@ def write_video(run_dir: str | Path, out: str | Path, fps: float = 10.0, dpi: in
     out = Path(out)
     if out.suffix.lower() not in FORMATS:
         raise InputError(out, "--video", out.suffix or out.name, "a .mp4 or .gif file name")
-    if not (fps > 0 and math.isfinite(fps)):
-        raise InputError(None, "--video-fps", fps, "a number > 0")
+    if not (math.isfinite(fps) and 0 < fps <= MAX_VIDEO_FPS):
+        raise InputError(None, "--video-fps", fps, f"a number in (0, {MAX_VIDEO_FPS:g}]")
     payload = build_payload(run_dir, fps=max(fps, 1.0))
     t = payload["t"]
     frames = video_frames(t, fps)
