@@ -137,16 +137,22 @@ class WarmUp(WorkerPlugin):
 
 
 def check_scheduler(address: str, timeout: float = 5.0) -> None:
-    """An :class:`InputError` on ``--scheduler`` unless a TCP connection to it opens."""
+    """An :class:`InputError` on ``--scheduler`` unless ``address`` is a Dask scheduler that
+    answers within ``timeout`` [s]: a well-formed ``tcp://host:port`` (or ``tls://``) whose
+    TCP connection opens and, for ``tcp://``, which answers Dask's ``identity`` request as a
+    scheduler. A silent service (which would keep ``Client`` waiting for ever), another
+    protocol (an SSH banner read as a frame length) or a Dask worker is refused in one line,
+    before the batch writes anything."""
     from urllib.parse import urlsplit
 
+    accepted = "a Dask scheduler address tcp://host:port"
     try:
         parts = urlsplit(address if "://" in address else f"tcp://{address}")
-        host, port = parts.hostname, parts.port
-    except ValueError:
-        host, port = None, None
-    if parts.scheme not in ("tcp", "tls") or not host or not port:
-        raise InputError(None, "--scheduler", address, "a Dask scheduler address tcp://host:port")
+        scheme, host, port = parts.scheme, parts.hostname, parts.port
+    except ValueError:  # e.g. "tcp://[::1" or a port beyond 65535
+        raise InputError(None, "--scheduler", address, accepted) from None
+    if scheme not in ("tcp", "tls") or not host or not port:
+        raise InputError(None, "--scheduler", address, accepted)
     try:
         socket.create_connection((host, port), timeout=timeout).close()
     except OSError as err:
@@ -154,6 +160,41 @@ def check_scheduler(address: str, timeout: float = 5.0) -> None:
         raise InputError(
             None, "--scheduler", address, f"a running Dask scheduler (cannot connect: {why})"
         ) from None
+    if scheme != "tcp":  # TLS needs the cluster's certificates: Client checks the rest
+        return
+    from concurrent.futures import ThreadPoolExecutor
+    from concurrent.futures import TimeoutError as FutureTimeout
+
+    with ThreadPoolExecutor(1) as pool:  # its own event loop, whatever runs in this thread
+        job = pool.submit(_identity, f"tcp://{host}:{port}", timeout)
+        try:
+            identity = job.result(timeout + 1.0)
+        except (FutureTimeout, TimeoutError):
+            why = f"no answer within {timeout:g} s"
+        except Exception as err:  # MemoryError, ...: another protocol's bytes as a frame
+            why = f"not a Dask scheduler's answer: {type(err).__name__}"
+        else:
+            kind = identity.get("type") if isinstance(identity, dict) else None
+            why = None if kind == "Scheduler" else f"it says it is a {kind or 'something else'}"
+    if why is not None:
+        raise InputError(None, "--scheduler", address, f"a running Dask scheduler ({why})")
+
+
+def _identity(address: str, timeout: float) -> Any:
+    """Dask's ``identity`` answer of the server at ``address`` (in a new event loop)."""
+    import asyncio
+
+    async def ask() -> Any:
+        from distributed.comm import connect
+
+        comm = await connect(address, timeout=timeout)
+        try:
+            await comm.write({"op": "identity"})
+            return await comm.read()
+        finally:
+            comm.abort()
+
+    return asyncio.run(asyncio.wait_for(ask(), timeout))
 
 
 def plan_entries(batch: Batch) -> list[dict[str, Any]]:
@@ -297,7 +338,7 @@ def _run_on_dask(
             )
         client = Client(cluster)
     else:
-        client = Client(scheduler)
+        client = Client(scheduler, timeout=30)
     client.register_plugin(WarmUp())  # also on workers that join later
     clock["start"] = time.perf_counter() - t0
     bar = tqdm(
