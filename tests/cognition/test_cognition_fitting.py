@@ -167,3 +167,29 @@ def test_cli_exit_code_2_on_bad_input(tmp_path, capsys):
 
     assert main(["fit", str(tmp_path / "none.csv"), "--out", str(tmp_path / "x.toml")]) == 2
     assert "cannot read" in capsys.readouterr().err
+
+
+@pytest.mark.timeout(20)
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["--window", "inf"], "--window = inf: a number in (0, 60] [s]"),
+        (["--window", "1e6"], "--window = 1000000.0: a number in (0, 60] [s]"),
+        (["--window", "nan"], "--window = nan"),
+        (["--free", ","], "--free = ',': one or more names from"),
+        (["--free", " "], "--free = ' ': one or more names from"),
+        (["--seed", "-1"], "--seed = -1: an integer in [0, 2147483647]"),
+        (["--seed", str(2**63)], "--seed = 9223372036854775808"),
+        (["--starts", "0"], "--starts = 0: an integer in [1, 1000]"),
+        (["--starts", "1000000000"], "--starts = 1000000000"),
+        (["--max-go-rt", "inf"], "--max-go-rt = inf"),
+    ],
+)
+def test_cli_fit_options_out_of_range_are_one_line(tmp_path, args, words, capsys):
+    from _support import one_line
+    from drivermodel.cli import main
+
+    out = tmp_path / "x.toml"
+    assert main(["fit", str(DATA), "--out", str(out), "--no-progress", *args]) == 2
+    assert words in one_line(capsys)
+    assert not out.exists()

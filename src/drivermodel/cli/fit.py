@@ -143,6 +143,29 @@ class _Bar:
         self.bar.close()
 
 
+#: [s] the longest decision window (the grid solver's time grid grows with it; a trial's
+#: decision takes seconds)
+MAX_WINDOW = 60.0
+#: the most optimiser starts
+MAX_STARTS = 1000
+#: the largest seed (as a scenario's ``run.seed``)
+MAX_SEED = 2**31 - 1
+
+
+def check_options(args: argparse.Namespace) -> None:
+    """An :class:`InputError` for the first numeric option out of its range."""
+    import math
+
+    if not 1 <= args.starts <= MAX_STARTS:
+        raise InputError(None, "--starts", args.starts, f"an integer in [1, {MAX_STARTS}]")
+    if not 0 <= args.seed <= MAX_SEED:
+        raise InputError(None, "--seed", args.seed, f"an integer in [0, {MAX_SEED}]")
+    if not (math.isfinite(args.window) and 0 < args.window <= MAX_WINDOW):
+        raise InputError(None, "--window", args.window, f"a number in (0, {MAX_WINDOW:g}] [s]")
+    if not (math.isfinite(args.max_go_rt) and 0 < args.max_go_rt < args.window):
+        raise InputError(None, "--max-go-rt", args.max_go_rt, "expected 0 < max-go-rt < window")
+
+
 def _default_out(data: Path, folder: bool) -> Path:
     """``<DATA stem>.fitted.toml`` (or the folder ``<DATA stem>.fitted``) beside the data."""
     return data.with_name(data.stem + (".fitted" if folder else ".fitted.toml"))
@@ -159,6 +182,7 @@ def run(args: argparse.Namespace) -> int:
     )
     from drivermodel.cognition.phenotypes import get_phenotype
 
+    check_options(args)
     base = get_phenotype(args.base).model
     table, known = fittable_of(base), list(base.fittable())
     if args.free is None:  # all the base declares for the group, PARTICIPANT_FREE per participant
@@ -167,13 +191,11 @@ def run(args: argparse.Namespace) -> int:
     if args.out is None:
         args.out = _default_out(args.data, args.participant == "all")
     free = tuple(s.strip() for s in args.free.split(",") if s.strip())
+    if not free:
+        raise InputError(None, "--free", args.free, f"one or more names from {known}")
     for name in free:
         if name not in table:
             raise InputError(None, "--free", name, f"expected names from {known}")
-    if args.starts < 1:
-        raise InputError(None, "--starts", args.starts, "expected an integer >= 1")
-    if not args.window > args.max_go_rt > 0:
-        raise InputError(None, "--max-go-rt", args.max_go_rt, "expected 0 < max-go-rt < window")
     if args.cv and args.participant != "all":
         raise InputError(None, "--cv", True, "needs --participant all")
     if args.participant == "all":
