@@ -5,6 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+#: an :class:`InputError` value not to be shown (an unknown field's: it may hold a secret)
+HIDDEN: Any = type("Hidden", (), {"__repr__": lambda self: "<hidden>"})()
+
 
 class InputError(Exception):
     """A bad input file (scenario, batch, phenotype, data).
@@ -25,12 +28,24 @@ class InputError(Exception):
         """``file: field = value: accepted`` (``file: accepted`` for the file as a whole)."""
         if not self.field:
             line = f"{self.file}: {self.accepted}"
+        elif self.value is HIDDEN:
+            line = f"{self.file}: {self.field}: {self.accepted}"
         else:
             value = repr(self.value)
             if len(value) > 80:
                 value = value[:77] + "..."
             line = f"{self.file}: {self.field} = {value}: {self.accepted}"
         return " ".join(line.split())  # one line whatever the parts hold
+
+
+def strict_validate(model: Any, data: dict[str, Any]) -> Any:
+    """``model`` validated from ``data`` strictly: as JSON in pydantic's strict mode, so a
+    string is never read as a number (``"inf"``, ``"7.1"``) nor a boolean as a number or a
+    seed (``true``), while arrays still become tuples and strings paths. ``data`` has passed
+    ``scenario_input.check_numbers`` (finite numbers, no dates: it is JSON)."""
+    import json
+
+    return model.model_validate_json(json.dumps(data, default=str), strict=True)
 
 
 def did_you_mean(name: str, accepted: Any) -> str:

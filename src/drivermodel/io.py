@@ -126,9 +126,13 @@ def read_parquet(path: str | Path, what: str, columns: list[str] | None = None) 
 
 
 def _depth(text: str) -> int:
-    """The deepest nesting of ``[``/``{`` outside strings and comments (an upper bound on the
-    parser's recursion; table headers ``[a.b]`` count 1)."""
+    """The deepest nesting of ``text`` as TOML, outside strings and comments: arrays and
+    inline tables, plus one level per dot of a dotted key or table header (``a.b.c = 1`` and
+    ``[a.b.c]`` nest three tables deep). An upper bound on the nesting of the parsed data."""
     depth = best = 0
+    stack: list[str] = []  # "[" an array, "{" an inline table, "H" a table header
+    key = True  # reading a key (or a table header): at a line's start, after { or ,
+    dots = 0
     quote = ""
     i, n = 0, len(text)
     while i < n:
@@ -151,11 +155,28 @@ def _depth(text: str) -> int:
             continue
         elif ch in "\"'":
             quote = ch
-        elif ch in "[{":
-            depth += 1
-            best = max(best, depth)
+        elif ch == "\n":
+            if not stack or stack[-1] == "H":
+                key, dots = True, 0
+        elif ch == "=":
+            key, dots = False, 0
+        elif ch == "." and key:
+            dots += 1
+            best = max(best, len(stack) + dots + 1)
+        elif ch == "{":
+            stack.append("{")
+            key, dots = True, 0
+        elif ch == "," and stack and stack[-1] == "{":
+            key, dots = True, 0
+        elif ch == "[":
+            stack.append("H" if key and (not stack or stack[-1] == "H") else "[")
+            key = key and stack[-1] == "H"
         elif ch in "]}":
-            depth = max(0, depth - 1)
+            if stack:
+                stack.pop()
+            key = False
+        depth = len(stack)
+        best = max(best, depth)
         i += 1
     return best
 

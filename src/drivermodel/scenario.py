@@ -39,7 +39,13 @@ from pydantic import (
     field_validator,
 )
 
-from drivermodel.errors import InputError, from_validation_error, register_models
+from drivermodel.errors import (
+    InputError,
+    from_validation_error,
+    register_models,
+    strict_validate,
+    unknown_field,
+)
 from drivermodel.io import file_digest, read_toml
 from drivermodel.rates import substeps
 from drivermodel.scenario_checks import MAX_SUBSTEPS, MAX_TRAFFIC_STEPS, check_scenario
@@ -243,11 +249,14 @@ def scenario_from_dict(
     data: dict[str, Any], source: Path | None = None, overrides: dict[str, Any] | None = None
 ) -> Scenario:
     """Validate plain data (as read from TOML) into a :class:`Scenario`."""
+    if "source" in data:  # the file a scenario came from is not one of its fields
+        fields = [f for f in Scenario.model_fields if f != "source"]
+        raise InputError(source, "source", data["source"], unknown_field("source", fields))
     data = apply_overrides(data, overrides)
     check_numbers(data, source)
     data = resolve_phenotype(data, source)
     try:
-        scenario = Scenario.model_validate({**data, "source": source})
+        scenario = strict_validate(Scenario, {**data, "source": source})
     except ValidationError as err:
         raise from_validation_error(err, source) from None
     check_scenario(scenario, source)
@@ -258,4 +267,7 @@ def load_scenario(path: str | Path, overrides: dict[str, Any] | None = None) -> 
     """Read and validate a scenario file. Raises :class:`InputError` on any bad input."""
     path = Path(path)
     data = read_toml(path, "scenario file")
+    if not data:  # empty, a BOM, comments only: not the default scenario by accident
+        accepted = "a scenario with at least one table or field (this file has none)"
+        raise InputError(path, "", None, accepted)
     return scenario_from_dict(data, source=path, overrides=overrides)

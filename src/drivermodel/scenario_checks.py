@@ -35,6 +35,9 @@ def check_scenario(s: Scenario, file: Path | None) -> None:
     from drivermodel.drivers import validate_driver
 
     s.driver._typed = validate_driver(s.driver.name, s.driver.params, file)  # kept: built once
+    check_rates = getattr(s.driver._typed, "check_rates", None)  # a driver's rates vs ours
+    if check_rates is not None:
+        check_rates(s.rates.control_step, file)
 
 
 def _check_rates(s: Scenario, file: Path | None) -> None:

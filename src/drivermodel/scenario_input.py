@@ -10,6 +10,7 @@ TOML (``dump_toml``).
 from __future__ import annotations
 
 import copy
+import datetime
 import math
 from pathlib import Path
 from typing import Any
@@ -19,6 +20,8 @@ from drivermodel.io import check_regular_file, read_toml
 
 #: every float anywhere in a scenario is finite and of magnitude below this
 MAX_MAGNITUDE = 1e9
+#: every integer anywhere in a scenario is of magnitude below this (a seed's bound)
+MAX_INTEGER = 2**31
 
 
 def find_sumo_net(start: Path | None) -> Path:
@@ -62,7 +65,8 @@ def is_path(value: str) -> bool:
 
 
 def check_numbers(data: Any, file: str | Path | None, where: str = "") -> None:
-    """Every float in ``data`` (nested tables and arrays) finite and below MAX_MAGNITUDE."""
+    """Every float in ``data`` (nested tables and arrays) finite and below MAX_MAGNITUDE,
+    every integer below MAX_INTEGER, and no TOML date or time (no field is one)."""
     if isinstance(data, dict):
         for k, v in data.items():
             check_numbers(v, file, f"{where}.{k}" if where else str(k))
@@ -71,6 +75,12 @@ def check_numbers(data: Any, file: str | Path | None, where: str = "") -> None:
             check_numbers(v, file, f"{where}[{i}]")
     elif isinstance(data, float) and not (math.isfinite(data) and abs(data) < MAX_MAGNITUDE):
         raise InputError(file, where, data, f"a finite number of magnitude below {MAX_MAGNITUDE:g}")
+    elif isinstance(data, int) and not isinstance(data, bool) and abs(data) >= MAX_INTEGER:
+        raise InputError(
+            file, where, data, f"a whole number of magnitude below 2^31 ({MAX_INTEGER})"
+        )
+    elif isinstance(data, datetime.date | datetime.time):
+        raise InputError(file, where, str(data), "a number, a string or true/false (not a date)")
 
 
 def resolve_phenotype(data: dict[str, Any], source: Path | None) -> dict[str, Any]:

@@ -109,7 +109,9 @@ def test_a_bad_component_value_says_what_is_accepted(tmp_path):
     assert msg == f"{path}: bound.b_min = 2.0: a number in (0, b0 = 1.0]"
     with pytest.raises(InputError) as info:
         get_phenotype("neutral", **{"ndt.sigma": 0.0})
-    assert info.value.one_line() == "<phenotype neutral>: ndt.sigma = 0.0: a number > 0.0"
+    assert (
+        info.value.one_line() == "<phenotype neutral>: ndt.sigma = 0.0: a number in [0.0001, 10.0]"
+    )
     # a field bounded on both sides names its whole range, whichever bound was broken
     for value in (2.0, -0.5):
         with pytest.raises(InputError) as info:
@@ -151,3 +153,42 @@ def test_shipped_phenotypes_are_the_ends_of_the_participant_fits(name, subject):
     assert load_phenotype(folder / f"participant_{subject}.toml").parameters() == pytest.approx(
         got, rel=5e-5
     )
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        'name = "x"\npassword = "hunter2-secret"\n',
+        'name = "x"\n[drift]\ntype = "gap"\ntoken = "hunter2-secret"\n',
+    ],
+)
+def test_an_unknown_key_is_named_without_its_value(tmp_path, text):
+    path = tmp_path / "leak.toml"
+    path.write_text(text)
+    msg = pytest.raises(InputError, load_phenotype, path).value.one_line()
+    assert ("password" in msg or "drift.token" in msg) and "not a field" in msg
+    assert "hunter2" not in msg
+
+
+@pytest.mark.parametrize(
+    "slot, body, field",
+    [
+        ("drift", 'type = "gap"\nalpha = 1e300', "drift.alpha"),
+        ("drift", 'type = "gap"\ntheta = -1e300', "drift.theta"),
+        ("bound", 'type = "collapsing_tta"\nb0 = 1e-300', "bound.b0"),
+        ("bound", 'type = "collapsing_tta"\nb0 = 1e300', "bound.b0"),
+        ("ndt", 'type = "gaussian"\nmu = 1e300', "ndt.mu"),
+        ("ndt", 'type = "gaussian"\nsigma = 1e-300', "ndt.sigma"),
+        ("noise", 'type = "constant"\nc = 1e-300', "noise.c"),
+        ("noise", 'type = "constant"\nc = 1e300', "noise.c"),
+        ("start", 'type = "fixed"\nx0 = 0.9', "start"),  # the widest bound is 0.9
+        ("start", 'type = "fixed"\nx0 = -2.0', "start"),
+        ("start", 'type = "biased"\nbias = 1.5', "start"),
+    ],
+)
+def test_phenotype_values_out_of_range_are_refused_at_load(tmp_path, slot, body, field):
+    path = tmp_path / "p.toml"
+    path.write_text(f'name = "x"\n[{slot}]\n{body}\n')
+    err = pytest.raises(InputError, load_phenotype, path).value
+    assert err.field.startswith(field) and str(path) in err.one_line(), err.one_line()
+    assert "a number in" in err.one_line() or "between the bounds" in err.one_line()

@@ -304,9 +304,13 @@ def test_trend_aggressive_strong_longer_at_max_intensity(trend_runs) -> None:
 
 
 def test_arm_control_period_must_be_a_multiple_of_the_control_step(tmp_path: Path) -> None:
-    s = load_scenario(TWOWAY, {"run.duration": 1.0, "driver.params.arm_control_period": 0.015})
-    r = run_scenario(s, tmp_path)
-    assert r.status == "failed" and "arm_control_period" in r.message
+    # refused when the scenario is loaded (before: a run that failed)
+    over = {"run.duration": 1.0, "driver.params.arm_control_period": 0.015}
+    msg = pytest.raises(InputError, load_scenario, TWOWAY, over).value.one_line()
+    assert "driver.params.arm_control_period = 0.015" in msg
+    assert "a whole multiple of rates.control_step = 0.01 s" in msg
+    ok = load_scenario(TWOWAY, {**over, "driver.params.arm_control_period": 0.02})
+    assert ok.driver.typed_params().arm_control_period == 0.02
 
 
 @pytest.mark.slow

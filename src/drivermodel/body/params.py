@@ -120,6 +120,66 @@ class BodyParams:
     regrip: str = "none"  # "none" | "hand_over_hand" | "push_pull" (two hands only)
 
 
+#: each number's accepted range (lo, hi, unit), ends included unless the low end is open
+#: (``OPEN_LOW``): what an arm, a steering wheel and a muscle can physically be, wide enough
+#: for every shipped value (the phenotypes' k_a 0.5 / 2, delay 0.08 s; task_error_max 1e6 or
+#: 1e9 for the unsaturated reference task) and narrow enough that no value makes a run's
+#: memory or step count explode (a 1e8 s delay buffer, a 1e-7 rad path table)
+RANGES: dict[str, tuple[float, float, str]] = {
+    "hand_length": (0.05, 1.0, "m"),
+    "shoulder_x": (-1.0, 1.0, "m"),
+    "shoulder_y": (-1.0, 1.0, "m"),
+    "base_rotation": (-2 * math.pi, 2 * math.pi, "rad"),
+    "grip_angle": (-2 * math.pi, 2 * math.pi, "rad"),
+    "gravity": (0.0, 20.0, "m/s^2"),
+    "wheel_tilt": (0.0, math.pi / 2, "rad"),
+    "wheel_radius": (0.1, 0.5, "m"),
+    "wheel_inertia": (0.001, 10.0, "kg m^2"),
+    "wheel_damping": (0.0, 100.0, "N m s/rad"),
+    "wheel_stiffness": (0.0, 1000.0, "N m/rad"),
+    "baumgarte_omega": (1.0, 1000.0, "rad/s"),
+    "constraint_mu": (0.0, 1.0, "-"),
+    "strength_scale": (0.01, 100.0, "-"),
+    "tau_act": (0.001, 1.0, "s"),
+    "tau_deact": (0.001, 1.0, "s"),
+    "path_table_step": (math.radians(0.25), math.radians(5.0), "rad"),
+    "min_activation": (0.0, 0.5, "-"),
+    "v_max": (0.1, 50.0, "l_opt/s"),
+    "a_f": (0.01, 5.0, "-"),
+    "f_len": (1.0, 5.0, "-"),
+    "k_shape_active": (0.01, 5.0, "-"),
+    "k_shape_passive": (0.01, 20.0, "-"),
+    "eps0_muscle": (0.01, 5.0, "-"),
+    "eps0_tendon": (0.001, 1.0, "-"),
+    "k_x": (0.0, 1e4, "1/s^2"),
+    "k_v": (0.0, 1e3, "1/s"),
+    "k_a": (0.0, 100.0, "-"),
+    "task_error_max": (0.0, 1e9, "rad"),  # a saturation: any large value is none
+    "k_posture": (0.0, 1e4, "N m/rad"),
+    "d_posture": (0.0, 1e3, "N m s/rad"),
+    "simplified_stiffness": (0.0, 1e6, "N/m"),
+    "simplified_damping": (0.0, 1e5, "N s/m"),
+    "lambda_scale": (0.0, 10.0, "-"),
+    "mu_scale": (0.0, 10.0, "-"),
+    "p_scale": (0.0, 10.0, "-"),
+    "control_period": (0.0, 1.0, "s"),
+    "delay": (0.0, 1.0, "s"),
+}
+#: the numbers whose range excludes its low end (a period, a saturation, a scale of zero)
+OPEN_LOW = frozenset({"control_period", "task_error_max"})
+
+
+def _range_error(p: BodyParams) -> tuple[str, str] | None:
+    """The first number outside its :data:`RANGES` entry, with the range in words."""
+    for name, (lo, hi, unit) in RANGES.items():
+        v = getattr(p, name)
+        low_ok = v > lo if name in OPEN_LOW else v >= lo
+        if not (low_ok and v <= hi):
+            bracket = "(" if name in OPEN_LOW else "["
+            return name, f"a number in {bracket}{lo:.4g}, {hi:.4g}] [{unit}]"
+    return None
+
+
 def _one_of(names: object) -> str:
     return "one of " + ", ".join(repr(n) for n in names)
 
@@ -172,6 +232,8 @@ def check_body_params(p: BodyParams, file: object = None) -> None:
             ),
         )
         bad = next(((name, accepted) for name, ok, accepted in checks if not ok), None)
+    if bad is None:
+        bad = _range_error(p)
     if bad is not None:
         name, accepted = bad
         raise InputError(file, FIELD_PREFIX + name, getattr(p, name), accepted)

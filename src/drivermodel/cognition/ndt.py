@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from pydantic.dataclasses import dataclass
 from scipy.special import ndtr
 
-from drivermodel.cognition.registry import Component, NonNegative, Positive
+from drivermodel.cognition.registry import Component, PositiveSeconds, Seconds
 
 
 @dataclass(frozen=True)
@@ -21,7 +21,7 @@ class NdtFixed(Component, slot="ndt", kind="fixed"):
 
     fittable = {"t_nd": (0.05, 1.0)}  # [s]
 
-    t_nd: NonNegative = 0.3  # [s]
+    t_nd: Seconds = 0.3  # [s]
 
     def sample(self, rng: np.random.Generator) -> float:
         return self.t_nd
@@ -47,8 +47,8 @@ class NdtGaussian(Component, slot="ndt", kind="gaussian"):
 
     fittable = {"mu": (0.05, 1.0), "sigma": (0.005, 0.3)}  # [s]
 
-    mu: NonNegative = 0.365  # [s] mean
-    sigma: Positive = 0.057  # [s] standard deviation, > 0
+    mu: Seconds = 0.365  # [s] mean
+    sigma: PositiveSeconds = 0.057  # [s] standard deviation, > 0
 
     def sample(self, rng: np.random.Generator) -> float:
         return self.mu + self.sigma * rng.standard_normal()

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import math
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
@@ -24,7 +25,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from drivermodel.cognition.model import REGISTRIES, DecisionModel, component_kind
-from drivermodel.errors import InputError, from_validation_error
+from drivermodel.errors import HIDDEN, InputError, from_validation_error
 from drivermodel.io import read_toml
 
 _PACKAGE_DIR = "phenotypes"
@@ -64,7 +65,9 @@ class Phenotype:
                 comps[slot] = dataclasses.replace(getattr(self.model, slot), **kw)
             except ValidationError as err:
                 raise from_validation_error(err, source, f"{slot}.") from None
-        return dataclasses.replace(self, model=dataclasses.replace(self.model, **comps))
+        model = dataclasses.replace(self.model, **comps)
+        check_start(model, source)
+        return dataclasses.replace(self, model=model)
 
     def to_toml(self, header: str = "") -> str:
         """The phenotype as a TOML document (readable by :func:`load_phenotype`), with
@@ -113,8 +116,9 @@ def phenotype_from_dict(data: dict[str, Any], source: str | Path | None = None) 
     """Validate a parsed phenotype document into a Phenotype (InputError on any problem)."""
     allowed = {"name", "rationale", *REGISTRIES}
     for key in data:
-        if key not in allowed:
-            raise InputError(source, key, data[key], f"expected one of {sorted(allowed)}")
+        if key not in allowed:  # named, its value not shown (it may be anything, a secret)
+            accepted = f"not a field; expected one of {sorted(allowed)}"
+            raise InputError(source, key, HIDDEN, accepted)
     name = data.get("name")
     if not isinstance(name, str) or not name:
         raise InputError(source, "name", name, "expected a non-empty string")
@@ -140,13 +144,31 @@ def phenotype_from_dict(data: dict[str, Any], source: str | Path | None = None) 
             if key == "type":
                 continue
             if key not in names:
-                raise InputError(source, f"{slot}.{key}", value, f"expected one of {sorted(names)}")
+                accepted = f"not a field of {slot}; expected one of {sorted(names)}"
+                raise InputError(source, f"{slot}.{key}", HIDDEN, accepted)
             kw[key] = _number(value, source, f"{slot}.{key}")
         try:
             comps[slot] = cls(**kw)
         except ValidationError as err:
             raise from_validation_error(err, source, f"{slot}.") from None
-    return Phenotype(name=name, rationale=rationale, model=DecisionModel(**comps))
+    model = DecisionModel(**comps)
+    check_start(model, source)
+    return Phenotype(name=name, rationale=rationale, model=model)
+
+
+def check_start(model: DecisionModel, source: str | Path | None) -> None:
+    """An :class:`InputError` unless the start point lies strictly between the bounds at
+    their widest (the bound at t = 0 and no road user near): a start on or beyond a bound
+    would decide before any evidence."""
+    import numpy as np
+
+    b = float(model.bound.height(0.0, math.inf))
+    low, high = model.start.relative_range(np.asarray([b]))
+    lo, hi = float(np.min(low)), float(np.max(high))
+    if not (-1.0 < lo and hi < 1.0):
+        shown = {f.name: getattr(model.start, f.name) for f in dataclasses.fields(model.start)}
+        accepted = f"a start point strictly between the bounds +-{b:g} (x(0)/b in {lo:g}..{hi:g})"
+        raise InputError(source, "start", shown, accepted)
 
 
 def load_phenotype(path: str | Path) -> Phenotype:

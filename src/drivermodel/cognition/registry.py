@@ -30,11 +30,22 @@ from pydantic import Field
 
 from drivermodel.errors import register_models
 
+#: the largest magnitude of a component's number, and the smallest of a positive one: the
+#: published fits' values are within 0.005-20 (an alpha of 1e300 or a noise of 1e-300
+#: overflows or stalls the closed forms and the grid solver)
+MAX_VALUE = 1e6
+MIN_POSITIVE = 1e-6
+#: [s] the longest non-decision time (the published fit's is 0.365 s)
+MAX_SECONDS = 10.0
+
 #: the accepted ranges of component fields (pydantic constraints)
-Finite = Annotated[float, Field(allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Finite = Annotated[float, Field(ge=-MAX_VALUE, le=MAX_VALUE, allow_inf_nan=False)]
+Positive = Annotated[float, Field(ge=MIN_POSITIVE, le=MAX_VALUE, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(ge=0, le=MAX_VALUE, allow_inf_nan=False)]
 UnitInterval = Annotated[float, Field(ge=0, le=1)]
+#: a non-decision time or its spread [s]
+Seconds = Annotated[float, Field(ge=0, le=MAX_SECONDS, allow_inf_nan=False)]
+PositiveSeconds = Annotated[float, Field(ge=1e-4, le=MAX_SECONDS, allow_inf_nan=False)]
 
 #: the model's component slots, in phenotype-file order
 SLOTS = ("drift", "bound", "start", "ndt", "noise")

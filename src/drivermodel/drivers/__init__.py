@@ -12,7 +12,7 @@ from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
-from drivermodel.errors import InputError, from_validation_error
+from drivermodel.errors import InputError, from_validation_error, strict_validate
 
 
 @dataclass(frozen=True)
@@ -54,7 +54,7 @@ def validate_driver(name: str, params: dict[str, Any], file: Path | None = None)
     if name not in reg:
         raise InputError(file, "driver.name", name, f"one of {', '.join(sorted(reg))}")
     try:
-        typed = reg[name].params.model_validate(params)
+        typed = strict_validate(reg[name].params, params)
     except ValidationError as err:
         fields = list(reg[name].params.model_fields)
         raise from_validation_error(err, file, "driver.params.", fields) from None

@@ -19,6 +19,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from drivermodel.drivers.approach import Approach, StopStyle, judge_gap
 from drivermodel.drivers.base import DriverContext
+from drivermodel.errors import register_models
 from drivermodel.polyline import Polyline
 from drivermodel.traffic import ConflictObservation, PerceptionSnapshot
 from drivermodel.vehicle.control import (
@@ -36,17 +37,20 @@ class BaselineParams(BaseModel):
     #: [s] critical gap t_c: HCM 2010 Exh. 19-10's base critical headway of the ego's movement
     #: in the shipped scenarios, a left turn from the stop-controlled minor road (7.1 s; set
     #: 4.1 s for a left turn from the major road, 6.5 s through and 6.2 s right from the minor)
-    critical_gap: float = Field(7.1, gt=0)
-    min_stop_time: float = Field(1.0, ge=0)  # [s] full stop before any go (a legal stop)
+    critical_gap: float = Field(7.1, gt=0)  # a threshold only: 1e6 never goes by the gap
+    min_stop_time: float = Field(1.0, ge=0, le=600)  # [s] full stop before any go (a legal stop)
     approach_speed: float = Field(11.1, gt=0, le=60)  # [m/s] desired speed driving up
     stop_speed: float = Field(0.0, ge=0, le=10)  # [m/s] at the line: 0 full stop, > 0 rolling
     respect_right_of_way: bool = True  # at an all-way stop, wait for the turn order
-    turn_speed: float = Field(6.0, gt=0)  # [m/s] target speed inside the junction
-    exit_speed: float = Field(10.0, gt=0)  # [m/s] target speed after the junction
+    turn_speed: float = Field(6.0, gt=0, le=30)  # [m/s] target speed inside the junction
+    exit_speed: float = Field(10.0, gt=0, le=30)  # [m/s] target speed after the junction
     steering: Literal["pure_pursuit", "two_point"] = "pure_pursuit"
-    lookahead: float = Field(5.0, gt=0)  # [m] pure-pursuit look-ahead distance
+    lookahead: float = Field(5.0, gt=0, le=50)  # [m] pure-pursuit look-ahead distance
     #: [s] experiments only: go at this time whatever the gap (e.g. to provoke a conflict)
-    forced_go_time: float | None = Field(None, ge=0)
+    forced_go_time: float | None = Field(None, ge=0, le=86400)
+
+
+register_models(BaselineParams)  # a bad value's message names its whole range
 
 
 class BaselineDriver:

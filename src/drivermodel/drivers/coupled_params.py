@@ -13,7 +13,8 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from drivermodel.body.params import BodyParams, check_body_params
 from drivermodel.drivers.approach import STOP_STYLES, StopStyle
-from drivermodel.errors import InputError, unknown_field
+from drivermodel.errors import InputError, register_models, unknown_field
+from drivermodel.rates import whole_ratio
 
 #: [1/s per unit of summed activation] body -> cognition coupling strengths (Fig 9-10 "weak",
 #: "strong"); the paper gives no values. The left-minus-right activation difference in a turn
@@ -42,7 +43,8 @@ class CoupledParams(BaseModel):
     #: field overrides of the decision model, e.g. {theta = 9.2, "bound.b0" = 0.8}
     cognition: dict[str, float] = Field(default_factory=dict)
     coupling: Literal["none", "weak", "strong"] | None = None  # default: the preset's
-    k_couple: float | None = None  # [1/s per unit activation]; overrides ``coupling``
+    #: [1/s per unit activation]; overrides ``coupling`` (strong is 10: 100x that at most)
+    k_couple: float | None = Field(None, ge=-1000, le=1000)
     subtract_rest: bool = True  # subtract the left-right activation difference at rest
     #: neuromechanical phenotype (default: the preset's) and BodyParams overrides
     body_phenotype: str | None = None
@@ -54,26 +56,27 @@ class CoupledParams(BaseModel):
     #: the gap evidence fed to the decision process after the go: "accepted" (the gap the
     #: driver committed to, latched at the go) or "live" (the current first conflict)
     evidence_after_go: Literal["accepted", "live"] = "accepted"
-    x_on: float = 1.0  # [-] go signal starts (units: see go_reference)
-    x_full: float = 55.0  # [-] go signal full (units: see go_reference)
+    x_on: float = Field(1.0, ge=-1e4, le=1e4)  # [-] go signal starts (units: go_reference)
+    x_full: float = Field(55.0, ge=-1e4, le=1e4)  # [-] go signal full (units: go_reference)
     #: [s] period of the arm's task-space controller + QP (a whole multiple of the scenario's
     #: control step, at which the decision runs); default: the control step
-    arm_control_period: float | None = Field(None, gt=0)
+    arm_control_period: float | None = Field(None, gt=0, le=1)
     target: Literal["path", "posture"] = "path"
     #: posture form: wheel angle of the low / medium / high postures, as fractions of the
     #: largest wheel angle the turn path needs; chosen by |x| / x_full below 1/3, 2/3, above
     posture_levels: tuple[float, float, float] = (0.0, 0.5, 1.0)
-    lookahead: float = Field(5.0, gt=0)  # [m] pure-pursuit look-ahead
-    v_min: float = Field(2.5, gt=0)  # [m/s] turn speed at g -> 0 after the go
-    v_max: float = Field(7.0, gt=0)  # [m/s] turn speed at g = 1 (a_y ~ 4 m/s^2 at R = 12 m)
-    exit_speed: float = Field(10.0, gt=0)  # [m/s] after the junction
+    lookahead: float = Field(5.0, gt=0, le=50)  # [m] pure-pursuit look-ahead
+    v_min: float = Field(2.5, gt=0, le=30)  # [m/s] turn speed at g -> 0 after the go
+    #: [m/s] turn speed at g = 1 (a_y ~ 4 m/s^2 at R = 12 m)
+    v_max: float = Field(7.0, gt=0, le=30)
+    exit_speed: float = Field(10.0, gt=0, le=30)  # [m/s] after the junction
     #: how the driver drives up to, stops at and judges the others at its stop line
     #: (``drivers.approach.StopStyle``); each field defaults to the decision phenotype's
     #: ``STOP_STYLES`` entry (the neutral one for a phenotype file)
     min_stop_time: float | None = Field(None, ge=0, le=600)  # [s] stop before the decision
     approach_speed: float | None = Field(None, gt=0, le=60)  # [m/s] desired speed driving up
     stop_speed: float | None = Field(None, ge=0, le=10)  # [m/s] 0: full stop, > 0 rolling
-    yield_credit: float | None = Field(None, ge=0)  # [s] on the gap of a yielding road user
+    yield_credit: float | None = Field(None, ge=0, le=600)  # [s] on a yielding road user's gap
     start_caution: float | None = Field(None, ge=0, le=10)  # [-] SDs off a forecast start
     #: when the decision starts: "arrival" (after the full stop) or "first_conflict" (once a
     #: conflicting road user is seen: the gap-acceptance experiment, where the driver waits
@@ -81,19 +84,19 @@ class CoupledParams(BaseModel):
     decision_start: Literal["arrival", "first_conflict"] = "arrival"
     #: [s] the gap of a road user farther than the perception horizon counts as this (the
     #: decision model saturates the generalised gap anyway)
-    tta_horizon: float = Field(30.0, gt=0)
-    distance_horizon: float = Field(300.0, gt=0)  # [m]
+    tta_horizon: float = Field(30.0, gt=0, le=600)
+    distance_horizon: float = Field(300.0, gt=0, le=10000)  # [m]
     #: issue 12, any junction: "pursuit" (pure pursuit at ``lookahead``, the 12 m corners'
     #: form) or "preview" (the path's own curvature previewed + lateral / heading feedback,
     #: ``drivers/steering_preview.py``: for corners near or below the look-ahead)
     steering: Literal["pursuit", "preview"] = "pursuit"
-    preview_time: float = Field(0.8, ge=0)  # [s] curvature preview (the arm and car lag)
-    k_lateral: float = Field(0.6, ge=0)  # [1/m^2] preview law: lateral-offset feedback
-    k_heading: float = Field(1.6, ge=0)  # [1/m] preview law: heading-error feedback
+    preview_time: float = Field(0.8, ge=0, le=10)  # [s] curvature preview (arm and car lag)
+    k_lateral: float = Field(0.6, ge=0, le=100)  # [1/m^2] preview law: lateral-offset feedback
+    k_heading: float = Field(1.6, ge=0, le=100)  # [1/m] preview law: heading-error feedback
     #: [rad/s] preview form: the turn speed is capped so that the path needs wheel rates
     #: below this (what the arms follow with regrips, ``tests/body/test_body_regrip.py``)
-    wheel_rate_max: float = Field(1.2, gt=0)
-    goal_time: float = Field(2.0, gt=0)  # [s] preview of the regrip goal and the speed cap
+    wheel_rate_max: float = Field(1.2, gt=0, le=50)
+    goal_time: float = Field(2.0, gt=0, le=30)  # [s] preview of the regrip goal and speed cap
 
     @model_validator(mode="after")
     def _check(self) -> CoupledParams:
@@ -103,8 +106,12 @@ class CoupledParams(BaseModel):
                 f"preset {self.preset!r}: expected <phenotype>-<coupling> with phenotype in "
                 f"{sorted(BODY_PHENOTYPES)} and coupling in {list(COUPLING)}"
             )
+        if self.phenotype is not None and not self.phenotype.strip():
+            raise ValueError("phenotype: a phenotype name or a .toml file (not empty)")
         if self.body_phenotype is not None and self.body_phenotype not in BODY_PHENOTYPES:
             raise ValueError(f"body_phenotype: one of {sorted(BODY_PHENOTYPES)}")
+        if not all(0.0 <= v <= 1.0 for v in self.posture_levels):
+            raise ValueError("posture_levels: three fractions in [0, 1] of the largest wheel angle")
         if self.x_full <= self.x_on:
             raise ValueError("x_full must be > x_on")
         if self.v_max < self.v_min:
@@ -157,6 +164,13 @@ class CoupledParams(BaseModel):
         # the body's values, with its phenotype's (the arm control period is the scenario's)
         check_body_params(self.body_params(BodyParams().control_period), file)
 
+    def check_rates(self, control_step: float, file: str | Path | None) -> None:
+        """The arm's control period a whole multiple of the scenario's control step [s]."""
+        period = self.arm_control_period or control_step
+        if whole_ratio(period, control_step) is None:
+            accepted = f"a whole multiple of rates.control_step = {control_step} s"
+            raise InputError(file, "driver.params.arm_control_period", period, accepted)
+
     def body_params(self, control_step: float) -> BodyParams:
         name = self.body_phenotype or self.preset.partition("-")[0]
         # both hands on the wheel: one hand cannot turn it far enough for a left turn (~3.5 rad)
@@ -167,6 +181,9 @@ class CoupledParams(BaseModel):
             "control_period": control_step,
         }
         return dataclasses.replace(BodyParams(), **kw)
+
+
+register_models(CoupledParams)  # a bad value's message names its whole range
 
 
 def preset_names() -> list[str]:
