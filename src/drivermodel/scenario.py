@@ -116,6 +116,15 @@ class Demand(_Model):
     trial: Trial | None = None  # one scripted car (the gap-acceptance experiment)
     vehicles: tuple[Vehicle, ...] = ()  # scripted road users (e.g. the Fig 3 situation)
 
+    @field_validator("vtypes")
+    @classmethod
+    def _vtype_names_ok(cls, v: dict[str, VType]) -> dict[str, VType]:
+        # a vtype's name is its SUMO id, written into the route file; "ego" is the ego's own
+        for name in v:
+            if name == "ego" or not NAME_RE.fullmatch(name):
+                raise ValueError(f"vtype {name!r}: a name other than 'ego' of {NAME_RULE}")
+        return v
+
 
 class Rates(_Model):
     traffic_step: float = Field(0.05, ge=0.001, le=1.0)  # [s] SUMO step

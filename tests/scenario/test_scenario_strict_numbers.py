@@ -133,3 +133,41 @@ def test_k_a_minus_one_is_refused_in_a_file(tmp_path, capsys) -> None:
     line = one_line(capsys)
     assert "driver.params.body.k_a = -1" in line and "a number in [0, 100]" in line
     assert not (tmp_path / "out").exists()
+
+
+NET = REPO / "sumo_net" / "allway_stop" / "intersection.net.xml"
+SHAPE = 'shape="-1.60,15.20 -1.60,-15.20"'  # a lane's shape in NET
+
+
+def _no_junctions(text: str) -> str:
+    import re
+
+    text = re.sub(r"\n\s*<junction [^>]*/>", "", text)
+    return re.sub(r"\n\s*<junction [^>]*[^/]>.*?</junction>", "", text, flags=re.S)
+
+
+@pytest.mark.parametrize(
+    "edit, words",
+    [
+        (lambda t: t.replace(SHAPE, 'shape="nan,15.20 -1.60,-15.20"', 1), "is not finite points"),
+        (lambda t: t.replace(SHAPE, 'shape="-1.60,inf"', 1), "is not finite points"),
+        (_no_junctions, "it has no junction"),
+        (lambda t: t.replace('<edge id="N2C"', '<edge id="N2C&quot;/&gt;&lt;x"', 1),
+         "XML-special character"),
+        (lambda t: t.replace('<lane id=":C_1_0"', '<lane id=":C 1 0"', 1), "a space"),
+    ],
+)  # fmt: skip
+def test_a_network_with_bad_shapes_ids_or_no_junction_is_refused(tmp_path, edit, words) -> None:
+    text = NET.read_text()
+    bad = edit(text)
+    assert bad != text
+    net = tmp_path / "n.net.xml"
+    net.write_text(bad)
+    err = refused(BASELINE, {"network.net_file": str(net)})
+    assert err.field == "network.net_file" and words in err.one_line(), err.one_line()
+
+
+@pytest.mark.parametrize("name", ["ego", "", "a b", "<x/>", "car&truck"])
+def test_a_vtype_name_that_is_not_a_plain_id_is_refused(name) -> None:
+    err = refused(BASELINE, {"demand.vtypes": {name: {}}})
+    assert err.field == "demand.vtypes" and "a name other than 'ego'" in err.one_line()

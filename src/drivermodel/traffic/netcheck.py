@@ -29,6 +29,24 @@ MAX_NET_BYTES = 512 * 2**20
 MAX_NET_DEPTH = 16
 #: the oldest network format SUMO 1.28 reads without conversion (netconvert writes 1.20)
 MIN_VERSION = (0, 13)
+#: characters an id may not hold: the route file writes ids into XML attributes as they are,
+#: and SUMO splits id lists on spaces
+BAD_ID_CHARS = frozenset("<>&\"' ") | {chr(c) for c in range(32)}
+
+
+def _bad_id(value: str) -> bool:
+    return not value or any(c in BAD_ID_CHARS for c in value)
+
+
+def _bad_shape(value: str) -> bool:
+    """Whether a ``shape`` attribute ("x,y x,y ...") is not a list of finite points."""
+    import math
+
+    try:
+        points = [tuple(float(v) for v in p.split(",")) for p in value.split()]
+    except ValueError:
+        return True
+    return not points or any(len(p) not in (2, 3) or not all(map(math.isfinite, p)) for p in points)
 
 
 @dataclass(frozen=True)
@@ -63,7 +81,7 @@ def _check(path: str, mtime_ns: int, size: int, file: str, field: str) -> NetSum
         raise bad(f"{size} B is more than the {MAX_NET_BYTES >> 20} MB accepted")
     if size == 0:
         raise bad("the file is empty")
-    version, edges, depth = None, set(), 0
+    version, edges, depth, junctions = None, set(), 0, 0
     try:
         with open(path, "rb") as f:
             for event, elem in iterparse(f, events=("start", "end"), forbid_dtd=True):
@@ -82,6 +100,16 @@ def _check(path: str, mtime_ns: int, size: int, file: str, field: str) -> NetSum
                 elif depth == 2 and elem.tag == "edge":
                     if elem.get("function") != "internal" and elem.get("id"):
                         edges.add(elem.get("id"))
+                elif depth == 2 and elem.tag == "junction" and elem.get("type") != "internal":
+                    junctions += 1
+                if elem.tag in ("edge", "lane", "junction") and _bad_id(elem.get("id", "x")):
+                    why = "an id holds a space, a control or an XML-special character"
+                    raise bad(f"<{elem.tag} id={elem.get('id')!r}>: {why}")
+                if elem.tag in ("lane", "junction") and "shape" in elem.attrib:
+                    if _bad_shape(elem.get("shape", "")):
+                        shape = elem.get("shape", "")[:40]
+                        where = f"<{elem.tag} id={elem.get('id')!r}>"
+                        raise bad(f"{where} shape {shape!r} is not finite points")
     except ParseError as err:
         raise bad(f"not well-formed XML: {err}") from None
     except DefusedXmlException as err:
@@ -98,4 +126,6 @@ def _check(path: str, mtime_ns: int, size: int, file: str, field: str) -> NetSum
         raise bad(f"version {version} is older than {'.'.join(map(str, MIN_VERSION))}")
     if not edges:
         raise bad(f"version {version}, but it has no edges")
+    if not junctions:
+        raise bad(f"version {version}, but it has no junction")
     return NetSummary(version=version, edges=frozenset(edges))
