@@ -92,6 +92,18 @@ def die_on_seed_2(scenario, runs_dir):
     return run_scenario(scenario, runs_dir)
 
 
+def fail_unless_tls(scenario, runs_dir):
+    """The real run, after checking that the worker reached its scheduler over TLS."""
+    from distributed import get_worker
+
+    address = get_worker().scheduler.address
+    if not address.startswith("tls://"):
+        raise RuntimeError(f"the local cluster listens without TLS: {address}")
+    from drivermodel.sim import run_scenario
+
+    return run_scenario(scenario, runs_dir)
+
+
 @pytest.fixture(scope="module")
 def reference(tmp_path_factory: pytest.TempPathFactory):
     """An uninterrupted batch of 8 runs on 2 workers, the reference for the other tests."""
@@ -147,6 +159,14 @@ def test_workers_are_warmed_up_before_their_first_run(tmp_path):
     table = pd.read_parquet(res.summary_path)
     assert not res.failed, table["message"].tolist()
     assert set(table["status"]) <= {"ok", "collision"}
+
+
+def test_the_local_cluster_listens_only_with_tls(tmp_path):
+    # temporary certificates: no other process on the machine can join it or submit to it
+    batch = load_batch(small_batch(tmp_path, [1]))
+    res = run_batch(batch, tmp_path / "out", workers=1, progress=False, run_fn=fail_unless_tls)
+    table = pd.read_parquet(res.summary_path)
+    assert not res.failed, table["message"].tolist()
 
 
 def test_raising_run_is_recorded_failed_and_the_others_finish(tmp_path):

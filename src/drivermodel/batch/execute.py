@@ -328,8 +328,13 @@ def _run_on_dask(
             # own run with it, and long runs balance better than with tasks queued on workers
             "distributed.scheduler.worker-saturation": 1.0,
         }
+        from distributed.security import Security
+
         with dask.config.set(config):
             cluster = LocalCluster(
+                # TLS with certificates made for this cluster alone: no other process on the
+                # machine can connect to it and run code in its workers (~0.5 s of start-up)
+                security=Security.temporary(),
                 n_workers=n,
                 threads_per_worker=1,
                 processes=True,
