@@ -24,13 +24,14 @@ have been checked.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import os
 import socket
 import time
 import traceback
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -197,6 +198,26 @@ def _identity(address: str, timeout: float) -> Any:
     return asyncio.run(asyncio.wait_for(ask(), timeout))
 
 
+@contextlib.contextmanager
+def _workers_ignore_sigint() -> Iterator[None]:
+    """SIGINT ignored while the local cluster's worker processes are spawned, which keep that
+    disposition: a Ctrl-C (sent to the whole foreground process group) then reaches only this
+    process, which closes the cluster and says "interrupted" in one line, instead of every
+    worker printing its KeyboardInterrupt traceback. (A Ctrl-C during the cluster's start-up,
+    about a second, is lost.) Only in the main thread, where signal handlers are set."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
 def plan_entries(batch: Batch) -> list[dict[str, Any]]:
     return [{"run_id": r.run_id, "labels": r.labels, "overrides": r.overrides} for r in batch.runs]
 
@@ -330,7 +351,7 @@ def _run_on_dask(
         }
         from distributed.security import Security
 
-        with dask.config.set(config):
+        with dask.config.set(config), _workers_ignore_sigint():
             cluster = LocalCluster(
                 # TLS with certificates made for this cluster alone: no other process on the
                 # machine can connect to it and run code in its workers (~0.5 s of start-up)
@@ -339,6 +360,7 @@ def _run_on_dask(
                 threads_per_worker=1,
                 processes=True,
                 dashboard_address=None,
+                worker_dashboard_address=None,  # none (its default port's warning when taken)
                 silence_logs=logging.CRITICAL,  # failures are recorded in the run folders
             )
         client = Client(cluster)

@@ -169,11 +169,17 @@ def run_scenario(scenario: Scenario, out_dir: str | Path) -> RunResult:
     """Run one scenario into ``out_dir/<run_id>/``; never raises for a failure inside the run."""
     folder = RunFolder(Path(out_dir), scenario)
     try:
-        summary = {**base_summary(scenario), **_execute(scenario, folder)}
-    except Exception as err:  # a failure inside a run is recorded, never raised
-        folder.write_error(traceback.format_exc())
-        summary = failure_summary(scenario, f"{type(err).__name__}: {err}")
-    summary = folder.publish(summary)
+        try:
+            summary = {**base_summary(scenario), **_execute(scenario, folder)}
+        except Exception as err:  # a failure inside a run is recorded, never raised
+            folder.write_error(traceback.format_exc())
+            summary = failure_summary(scenario, f"{type(err).__name__}: {err}")
+        summary = folder.publish(summary)
+    except BaseException as err:  # not even the failure could be written (a full disk), or
+        folder.discard()  # Ctrl-C: no temporary folder is left behind
+        if isinstance(err, OSError) and not err.filename:  # say where it could not write
+            raise OSError(err.errno, err.strerror or str(err), str(folder.final)) from None
+        raise
     return RunResult(summary["status"], summary["message"], folder.final, summary)
 
 

@@ -212,7 +212,13 @@ class RunFolder:
         if self.work.exists():
             shutil.rmtree(self.work)
         self.work.mkdir()
-        (self.work / "scenario.toml").write_text(scenario.to_toml())
+        try:
+            (self.work / "scenario.toml").write_text(scenario.to_toml())
+        except BaseException as err:  # e.g. a full disk: no temporary folder left behind
+            self.discard()
+            if isinstance(err, OSError) and not err.filename:
+                raise OSError(err.errno, err.strerror or str(err), str(self.work)) from None
+            raise
 
     @property
     def sumo_dir(self) -> Path:

@@ -124,9 +124,14 @@ class TrafficSession:
         # the wheel's SUMO, whatever SUMO_HOME was: its XML schemata match this libsumo
         sumo.use_wheel_sumo_home()
         cfg = self.config
-        self._tmp = tempfile.mkdtemp(prefix="drivermodel_sumo_")
-        out = Path(cfg.output_dir) if cfg.output_dir is not None else Path(self._tmp)
-        out.mkdir(parents=True, exist_ok=True)
+        # the route file beside SUMO's outputs when the run has a folder (so a killed run
+        # leaves it inside its own temporary run folder, which the batch cleans), else in
+        # the system's temporary folder
+        out = Path(cfg.output_dir) if cfg.output_dir is not None else None
+        if out is not None:
+            out.mkdir(parents=True, exist_ok=True)
+        self._tmp = tempfile.mkdtemp(prefix=".drivermodel_sumo_", dir=out)
+        out = out if out is not None else Path(self._tmp)
         routes = Path(self._tmp) / "routes.rou.xml"
         routes.write_text(sumo_setup.routes_xml(cfg, self._net_file))
         cmd = sumo_setup.sumo_command(cfg, self._net_file, routes, out, EGO_ID)
