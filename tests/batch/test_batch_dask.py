@@ -85,7 +85,8 @@ def fail_unless_warm(scenario, runs_dir):
 
 
 def die_on_seed_2(scenario, runs_dir):
-    if scenario.run.seed == 2:
+    if scenario.run.seed == 2:  # mid-run, its temporary run folder half written
+        (Path(runs_dir) / f".{scenario.run_id()}.tmp-{os.getpid()}").mkdir(exist_ok=True)
         os._exit(13)  # the worker process dies mid-task, as on an out-of-memory kill
     from drivermodel.sim import run_scenario
 
@@ -198,6 +199,8 @@ def test_killed_worker_run_is_requeued_then_marked_failed(tmp_path):
     assert sorted(res.failed) == sorted(bad)
     for rid in bad:
         assert "KilledWorker" in table.loc[rid, "message"]
+    # the dead workers' temporary run folders are removed when the batch ends
+    assert not [p.name for p in (res.out / "runs").iterdir() if ".tmp-" in p.name]
     assert set(table.drop(index=bad)["status"]) <= {"ok", "collision"}
 
 

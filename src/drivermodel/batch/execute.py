@@ -300,6 +300,8 @@ def _run_locked(
                 n_total=len(batch.runs), results=results, clock=clock,
             )  # fmt: skip
     finally:
+        if scheduler is None:  # the local cluster is closed: a killed worker's folder is stale
+            clean_stale(runs_dir)
         table = write_summary(out, plan)
     failed = tuple(table.loc[table["status"] == "failed", "run_id"])
     return BatchResult(
