@@ -193,3 +193,40 @@ def test_cli_fit_options_out_of_range_are_one_line(tmp_path, args, words, capsys
     assert main(["fit", str(DATA), "--out", str(out), "--no-progress", *args]) == 2
     assert words in one_line(capsys)
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "row, field",
+    [
+        ("1,inf,4,90,Turn", "RT (row 2)"),
+        ("1,1e300,4,90,Turn", "RT (row 2)"),
+        ("1,0.5,inf,90,Turn", "tta_condition (row 2)"),
+        ("1,0.5,1e300,90,Turn", "tta_condition (row 2)"),
+        ("1,0.5,0,90,Turn", "tta_condition (row 2)"),
+        ("1,0.5,4,-inf,Wait", "d_condition (row 2)"),
+        ("1,0.5,4,1e300,Wait", "d_condition (row 2)"),
+    ],
+)
+def test_trial_values_out_of_range_are_refused(tmp_path, row, field, capsys):
+    from _support import one_line
+    from drivermodel.cli import main
+
+    data = tmp_path / "d.csv"
+    data.write_text(f"subj_id,RT,tta_condition,d_condition,decision\n1,0.5,4,90,Turn\n{row}\n")
+    err = pytest.raises(InputError, load_trials, data).value
+    assert err.field == field and "expected a" in err.one_line(), err.one_line()
+    out = tmp_path / "x.toml"
+    assert main(["fit", str(data), "--out", str(out), "--no-progress"]) == 2
+    assert field in one_line(capsys) and not out.exists()
+
+
+def test_a_base_phenotype_out_of_range_is_refused(tmp_path, capsys):
+    from _support import one_line
+    from drivermodel.cli import main
+
+    base = tmp_path / "base.toml"
+    base.write_text('name = "b"\n[drift]\ntype = "gap"\nalpha = 1e300\n')
+    out = tmp_path / "x.toml"
+    assert main(["fit", str(DATA), "--base", str(base), "--out", str(out), "--no-progress"]) == 2
+    line = one_line(capsys)
+    assert str(base) in line and "drift.alpha" in line and not out.exists()

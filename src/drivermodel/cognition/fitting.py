@@ -79,6 +79,15 @@ class TrialData:
         return int(self.tta.size)
 
 
+#: each trial column's accepted range: (low, low end open, high, in words). RT <= 0 is a
+#: trial the paper's exclusions drop, not a bad value; a gap is a trial's design
+TRIAL_RANGES = {
+    "RT": (-600.0, False, 600.0, "a response time in [-600, 600] s"),
+    "tta_condition": (0.0, True, 600.0, "a time to arrival in (0, 600] s"),
+    "d_condition": (0.0, False, 10000.0, "a distance in [0, 10000] m"),
+}
+
+
 def load_trials(
     path: str | Path, participant: str | None = None, max_go_rt: float = 2.0
 ) -> TrialData:
@@ -107,8 +116,12 @@ def load_trials(
         if np.isnan(v).any():
             raise InputError(path, col, df[col][np.isnan(v)].iloc[0], "expected numbers")
         num[col] = v
-    if np.any(num["tta_condition"] <= 0) or np.any(num["d_condition"] < 0):
-        raise InputError(path, "tta_condition", None, "expected tta > 0 and distance >= 0")
+    for col, (lo, lo_open, hi, words) in TRIAL_RANGES.items():
+        v = num[col]
+        bad = ~(((v > lo) if lo_open else (v >= lo)) & (v <= hi))  # inf and 1e300 too
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            raise InputError(path, f"{col} (row {i + 1})", float(v[i]), f"expected {words}")
     subj = (
         df["subj_id"].astype(str).to_numpy() if "subj_id" in df.columns else np.full(len(df), "all")
     )
