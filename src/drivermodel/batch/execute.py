@@ -362,7 +362,10 @@ def _run_on_dask(
                 threads_per_worker=1,
                 processes=True,
                 dashboard_address=None,
-                worker_dashboard_address=None,  # none (its default port's warning when taken)
+                worker_dashboard_address=None,
+                # the scheduler's HTTP routes on a free local port: on its default 8787, taken
+                # by another cluster, it warned on stderr ("Port 8787 is already in use")
+                scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
                 silence_logs=logging.CRITICAL,  # failures are recorded in the run folders
             )
         client = Client(cluster)

@@ -170,15 +170,18 @@ def read_trace(run_dir: str | Path, name: str, columns: list[str] | None = None)
     path = Path(run_dir) / name
     data = read_bytes(path, "run trace", limit=MAX_TABLE_BYTES)
     try:
-        table = pq.read_table(io.BytesIO(data))
+        schema = pq.read_schema(io.BytesIO(data))  # the footer: every column, checked first
     except Exception as err:  # ArrowInvalid, OSError: an empty, truncated or foreign file
         raise InputError(path, "", None, f"a readable run trace in Parquet ({_why(err)})") from None
-    _check_schema(path, table.schema, name)
+    _check_schema(path, schema, name)
     if columns is not None:
-        missing = [c for c in columns if c not in table.schema.names]
+        missing = [c for c in columns if c not in schema.names]
         if missing:
             raise InputError(path, "columns", missing, "a run trace with these columns")
-        table = table.select(columns)
+    try:
+        table = pq.read_table(io.BytesIO(data), columns=columns)  # only those decoded
+    except Exception as err:  # a damaged data page behind a good footer
+        raise InputError(path, "", None, f"a readable run trace in Parquet ({_why(err)})") from None
     return table.to_pandas()
 
 
