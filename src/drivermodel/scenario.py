@@ -39,7 +39,13 @@ from pydantic import (
     field_validator,
 )
 
-from drivermodel.errors import InputError, from_validation_error, register_models
+from drivermodel.errors import (
+    InputError,
+    from_validation_error,
+    register_models,
+    strict_validate,
+    unknown_field,
+)
 from drivermodel.io import file_digest, read_toml
 from drivermodel.rates import substeps
 from drivermodel.scenario_checks import MAX_SUBSTEPS, MAX_TRAFFIC_STEPS, check_scenario
@@ -109,6 +115,15 @@ class Demand(_Model):
     vtypes: dict[str, VType] = Field(default_factory=lambda: {"car": VType()})
     trial: Trial | None = None  # one scripted car (the gap-acceptance experiment)
     vehicles: tuple[Vehicle, ...] = ()  # scripted road users (e.g. the Fig 3 situation)
+
+    @field_validator("vtypes")
+    @classmethod
+    def _vtype_names_ok(cls, v: dict[str, VType]) -> dict[str, VType]:
+        # a vtype's name is its SUMO id, written into the route file; "ego" is the ego's own
+        for name in v:
+            if name == "ego" or not NAME_RE.fullmatch(name):
+                raise ValueError(f"vtype {name!r}: a name other than 'ego' of {NAME_RULE}")
+        return v
 
 
 class Rates(_Model):
@@ -243,11 +258,14 @@ def scenario_from_dict(
     data: dict[str, Any], source: Path | None = None, overrides: dict[str, Any] | None = None
 ) -> Scenario:
     """Validate plain data (as read from TOML) into a :class:`Scenario`."""
+    if "source" in data:  # the file a scenario came from is not one of its fields
+        fields = [f for f in Scenario.model_fields if f != "source"]
+        raise InputError(source, "source", data["source"], unknown_field("source", fields))
     data = apply_overrides(data, overrides)
     check_numbers(data, source)
     data = resolve_phenotype(data, source)
     try:
-        scenario = Scenario.model_validate({**data, "source": source})
+        scenario = strict_validate(Scenario, {**data, "source": source})
     except ValidationError as err:
         raise from_validation_error(err, source) from None
     check_scenario(scenario, source)
@@ -258,4 +276,7 @@ def load_scenario(path: str | Path, overrides: dict[str, Any] | None = None) -> 
     """Read and validate a scenario file. Raises :class:`InputError` on any bad input."""
     path = Path(path)
     data = read_toml(path, "scenario file")
+    if not data:  # empty, a BOM, comments only: not the default scenario by accident
+        accepted = "a scenario with at least one table or field (this file has none)"
+        raise InputError(path, "", None, accepted)
     return scenario_from_dict(data, source=path, overrides=overrides)

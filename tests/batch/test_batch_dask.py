@@ -85,8 +85,21 @@ def fail_unless_warm(scenario, runs_dir):
 
 
 def die_on_seed_2(scenario, runs_dir):
-    if scenario.run.seed == 2:
+    if scenario.run.seed == 2:  # mid-run, its temporary run folder half written
+        (Path(runs_dir) / f".{scenario.run_id()}.tmp-{os.getpid()}").mkdir(exist_ok=True)
         os._exit(13)  # the worker process dies mid-task, as on an out-of-memory kill
+    from drivermodel.sim import run_scenario
+
+    return run_scenario(scenario, runs_dir)
+
+
+def fail_unless_tls(scenario, runs_dir):
+    """The real run, after checking that the worker reached its scheduler over TLS."""
+    from distributed import get_worker
+
+    address = get_worker().scheduler.address
+    if not address.startswith("tls://"):
+        raise RuntimeError(f"the local cluster listens without TLS: {address}")
     from drivermodel.sim import run_scenario
 
     return run_scenario(scenario, runs_dir)
@@ -149,6 +162,14 @@ def test_workers_are_warmed_up_before_their_first_run(tmp_path):
     assert set(table["status"]) <= {"ok", "collision"}
 
 
+def test_the_local_cluster_listens_only_with_tls(tmp_path):
+    # temporary certificates: no other process on the machine can join it or submit to it
+    batch = load_batch(small_batch(tmp_path, [1]))
+    res = run_batch(batch, tmp_path / "out", workers=1, progress=False, run_fn=fail_unless_tls)
+    table = pd.read_parquet(res.summary_path)
+    assert not res.failed, table["message"].tolist()
+
+
 def test_raising_run_is_recorded_failed_and_the_others_finish(tmp_path):
     batch = load_batch(small_batch(tmp_path, [1, 2]))
     res = run_batch(batch, tmp_path / "out", workers=2, progress=False, run_fn=raise_on_seed_2)
@@ -178,6 +199,8 @@ def test_killed_worker_run_is_requeued_then_marked_failed(tmp_path):
     assert sorted(res.failed) == sorted(bad)
     for rid in bad:
         assert "KilledWorker" in table.loc[rid, "message"]
+    # the dead workers' temporary run folders are removed when the batch ends
+    assert not [p.name for p in (res.out / "runs").iterdir() if ".tmp-" in p.name]
     assert set(table.drop(index=bad)["status"]) <= {"ok", "collision"}
 
 
