@@ -127,11 +127,15 @@ def test_pet_foe_after_ego():
     ts, foes, geometry = crossing(8.0, -60.0)
     m = compute_run_metrics(ts, foes, geometry, EGO_L, EGO_W)
     assert m["pet_z1"] == pytest.approx(0.8, abs=2e-4)
-    assert m["min_pet"] == pytest.approx(0.8, abs=2e-4)
+    # min_pet is the conflict events' (metrics.encounters): their area is the swept footprints'
+    # overlap, the 2 m square |x|, |y| <= 1; the ego leaves it at 4.6 s, the foe enters it at
+    # 5.7 s -> PET 1.1 s
+    assert m["min_pet"] == pytest.approx(1.1, abs=2e-4)
+    assert m["min_pet_crossing"] == m["min_pet"] and m["n_conflicts_crossing"] == 1
     assert m["ego_entered_z1"]
     assert not m["collision_footprint"]
     assert m["min_ttc"] == math.inf  # constant velocities that never meet
-    assert m["went_into_conflict"]  # 0.8 s < pet_critical
+    assert m["went_into_conflict"]  # 1.1 s < pet_critical
 
 
 def test_pet_foe_before_ego():

@@ -46,6 +46,15 @@ class MetricParams:
     pet_critical: float = 1.5  # [s] PET below this (or a collision) = went into a conflict
     hard_brake: float = 3.0  # [m/s^2] foe deceleration at or above this = hard braking
     interaction_radius: float = 50.0  # [m] foes farther from the ego are not interacting
+    # conflict events (metrics.encounters): SSAM's types by the conflict angle (Gettman et
+    # al. 2008, FHWA-HRT-08-051): rear-end below 30 deg, crossing above 85 deg, lane change
+    # (merge) between
+    rear_end_angle: float = 30.0  # [deg]
+    crossing_angle: float = 85.0  # [deg]
+    # an event is a conflict below either: TTC 1.5 s, SSAM's default maximum TTC (Gettman &
+    # Head 2003); PET 1.5 s, the report's conflict threshold (SafetyThresholds.pet_conflict)
+    conflict_ttc: float = 1.5  # [s]
+    conflict_pet: float = 1.5  # [s]
     # manoeuvre
     lane_width: float = 3.2  # [m] default lane width where geometry.json gives none (SUMO default)
     saturation: float = 0.95  # [-] activation at or above this counts as saturated

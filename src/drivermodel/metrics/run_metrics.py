@@ -3,8 +3,9 @@
 Pure: it reads only the data frames and the geometry it is given (no SUMO, no files), so the
 time loop can call it at the end of a run and analysis can call it again on stored runs.
 The definitions are in the docstrings of :mod:`.decision`, :mod:`.conflict`,
-:mod:`.manoeuvre` and :mod:`.control` (``control_lost``); ``went_into_conflict`` = went and
-(min PET < ``pet_critical`` or a footprint collision).
+:mod:`.encounters` (the conflict events of paths that meet: ``min_pet`` and the per-type
+fields), :mod:`.manoeuvre` and :mod:`.control` (``control_lost``); ``went_into_conflict`` =
+went and (min PET < ``pet_critical`` or a footprint collision).
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import pandas as pd
 from drivermodel.metrics.conflict import FoeConflict, foe_conflict, occupancy
 from drivermodel.metrics.control import control_lost_metrics
 from drivermodel.metrics.decision import decision_metrics
+from drivermodel.metrics.encounters import conflict_events, event_summary
 from drivermodel.metrics.manoeuvre import manoeuvre_metrics
 from drivermodel.metrics.params import MetricParams
 from drivermodel.metrics.road import road_geometry
@@ -101,6 +103,14 @@ def conflict_table(conflicts: list[FoeConflict]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _movements(foes: pd.DataFrame) -> dict[str, str]:
+    """Foe id -> its movement (``foes.parquet``'s ``movement``; "" where not recorded)."""
+    if foes.empty or "movement" not in foes.columns:
+        return {}
+    first = foes.dropna(subset=["movement"]).groupby("id", sort=True)["movement"].first()
+    return {str(k): str(v) for k, v in first.items()}
+
+
 def compute_run_metrics(
     timeseries: pd.DataFrame,
     foes: pd.DataFrame,
@@ -115,6 +125,19 @@ def compute_run_metrics(
     ``foes.parquet``), ``geometry`` is ``geometry.json``; ``ego_length``, ``ego_width`` [m].
     Values are floats (nan = not applicable, inf = never happened, e.g. no TTC), bools or ints.
     """
+    return run_metrics_and_conflicts(timeseries, foes, geometry, ego_length, ego_width, params)[0]
+
+
+def run_metrics_and_conflicts(
+    timeseries: pd.DataFrame,
+    foes: pd.DataFrame,
+    geometry: dict,
+    ego_length: float,
+    ego_width: float,
+    params: MetricParams | None = None,
+) -> tuple[dict[str, float | bool | int], pd.DataFrame]:
+    """:func:`compute_run_metrics` and the run's conflict events (``conflicts.parquet``,
+    :func:`drivermodel.metrics.encounters.conflict_events`)."""
     p = params or MetricParams()
     ts = clean_timeseries(timeseries)
     out: dict[str, float | bool | int] = {}
@@ -127,7 +150,11 @@ def compute_run_metrics(
     for z in zones:
         out[f"pet_{z}"] = float(min((c.pet[z] for c in conflicts), default=np.inf))
         out[f"ego_entered_{z}"] = bool(ego_occ[z])
-    out["min_pet"] = float(min((out[f"pet_{z}"] for z in zones), default=np.inf))
+    ego_accel = ts["accel"].to_numpy(float) if "accel" in ts.columns else None
+    events = conflict_events(
+        ego, foe_tracks(foes), _movements(foes), _zones(geometry), p, ego_accel
+    )
+    out |= event_summary(events)  # min_pet: over the crossing and merge events
     out["min_ttc"] = float(min((c.min_ttc for c in conflicts), default=np.inf))
     out["max_drac"] = float(max((c.max_drac for c in conflicts), default=0.0))
     collided = [c for c in conflicts if c.collision]
@@ -141,7 +168,7 @@ def compute_run_metrics(
     )
     out |= manoeuvre_metrics(ts, ego, geometry, p)
     out |= control_lost_metrics(ts, ego, geometry, ego_width, p)
-    return out
+    return out, events
 
 
 def metrics_from_run_dir(

@@ -33,7 +33,9 @@ class Traffic(Protocol):
 
     def perceive(self) -> PerceptionSnapshot: ...
 
-    def foe_rows(self) -> Sequence[tuple[str, float, float, float, float, float, float, float]]:
+    def foe_rows(
+        self,
+    ) -> Sequence[tuple[str, float, float, float, float, float, float, float, str]]:
         """The road users in range but the ego, as tuples in ``FoeState``'s field order (the
         foes' recorder's rows)."""
         ...
@@ -74,7 +76,7 @@ BASE_COLUMNS = (
     "right_of_way",
     "go",
 )
-FOE_COLUMNS = ("t", "id", "x", "y", "psi", "speed", "accel", "length", "width")
+FOE_COLUMNS = ("t", "id", "x", "y", "psi", "speed", "accel", "length", "width", "movement")
 
 
 @dataclass(frozen=True)

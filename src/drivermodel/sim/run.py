@@ -118,10 +118,9 @@ def _summary(
 
 def _execute(scenario: Scenario, folder: RunFolder) -> dict[str, Any]:
     """Run the scenario, writing its traces into ``folder``; returns the summary."""
-    from drivermodel.metrics import compute_run_metrics
     from drivermodel.metrics.collision import collision_fields
     from drivermodel.metrics.control import control_lost_reason
-    from drivermodel.metrics.run_metrics import clean_timeseries
+    from drivermodel.metrics.run_metrics import clean_timeseries, run_metrics_and_conflicts
 
     wall0 = time.perf_counter()
     parts = build_run(scenario, folder.sumo_dir)
@@ -139,7 +138,8 @@ def _execute(scenario: Scenario, folder: RunFolder) -> dict[str, Any]:
     foes_df = foes.frame()
     folder.write_traces(ts, foes_df, geometry)
     vp = parts.vehicle
-    metrics = compute_run_metrics(ts, foes_df, geometry, vp.length, vp.width)
+    metrics, conflicts = run_metrics_and_conflicts(ts, foes_df, geometry, vp.length, vp.width)
+    folder.write_conflicts(conflicts)
     exit_edge = traffic.ego_path.exit_edge
     summary = _summary(scenario, parts.network, outcome, driver, ts, ego_edge, exit_edge, vp)
     summary["loop_wall_time_s"] = loop_wall  # [s] the time loop alone (no start-up, metrics)

@@ -1,7 +1,8 @@
 """The one writer of a run folder.
 
 A run folder (``<runs>/<run_id>/``) holds ``scenario.toml`` (resolved), ``timeseries.parquet``,
-``foes.parquet``, ``geometry.json``, ``summary.json``, SUMO's own outputs in ``sumo/`` and, for
+``foes.parquet``, ``geometry.json``, ``conflicts.parquet`` (the conflict events,
+``metrics.encounters``), ``summary.json``, SUMO's own outputs in ``sumo/`` and, for
 a failed run, ``error.txt``. It is written into a temporary folder beside it
 (``.<run_id>.tmp-<pid>``) and renamed into place by ``publish``, so a run's folder is either
 complete or absent. Both a run that fails inside (``sim.run``) and one that could not even
@@ -102,6 +103,11 @@ SUMMARY_FIELDS: dict[str, str] = {
     "control_lost_time_qp_infeasible": "number", "lane_excess_max": "number",
     "qp_fallback_longest": "number", "collision": "bool", "collision_source": "text",
     "collision_phase": "text", "t_collision": "number", "t_collision_sumo": "number",
+    # the conflict events of paths that meet, by SSAM's type (metrics.encounters)
+    "min_pet_crossing": "number", "min_pet_merge": "number", "min_ttc_crossing": "number",
+    "min_ttc_merge": "number", "min_ttc_rear_end": "number", "max_drac_crossing": "number",
+    "max_drac_merge": "number", "max_drac_rear_end": "number", "n_conflicts_crossing": "int",
+    "n_conflicts_merge": "int", "n_conflicts_rear_end": "int",
 }  # fmt: skip
 #: the summary fields of each conflict zone, ``<prefix><zone id>``, and their kinds
 ZONE_FIELDS: dict[str, str] = {"pet_": "number", "ego_entered_": "bool"}
@@ -225,6 +231,10 @@ class RunFolder:
         ts.to_parquet(self.work / "timeseries.parquet", index=False)
         foes.to_parquet(self.work / "foes.parquet", index=False)
         (self.work / "geometry.json").write_text(json.dumps(geometry))
+
+    def write_conflicts(self, conflicts: pd.DataFrame) -> None:
+        """``conflicts.parquet``: one row per conflict event (``metrics.encounters``)."""
+        conflicts.to_parquet(self.work / "conflicts.parquet", index=False)
 
     def write_error(self, detail: str) -> None:
         (self.work / "error.txt").write_text(detail)

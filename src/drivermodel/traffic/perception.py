@@ -172,6 +172,7 @@ class FoeState:
     accel: float  # [m/s^2]
     length: float  # [m]
     width: float  # [m]
+    movement: str = ""  # "<approach>-><exit>" through the junction ("" if not through it)
 
 
 @dataclass(frozen=True)

@@ -278,9 +278,12 @@ class TrafficSession:
         """Every SUMO vehicle within the perception range except the ego (``foe_rows``)."""
         return [FoeState(*row) for row in self.foe_rows()]
 
-    def foe_rows(self) -> list[tuple[str, float, float, float, float, float, float, float]]:
+    def foe_rows(
+        self,
+    ) -> list[tuple[str, float, float, float, float, float, float, float, str]]:
         """``foes`` as plain tuples in ``FoeState``'s field order (id, x [m], y [m], heading
-        [rad], speed [m/s], accel [m/s^2], length [m], width [m]), for the foes' recorder.
+        [rad], speed [m/s], accel [m/s^2], length [m], width [m], movement), for the foes'
+        recorder; the movement is ``"<approach>-><exit>"``, "" for one not through the junction.
 
         Computed from the lane geometry as SUMO does: the front bumper on the movement path,
         the heading along the chord from the rear (one length back along the path) to the front,
@@ -308,7 +311,10 @@ class TrafficSession:
                 fx, fy = ls.vehicle.getPosition(vid)
                 x = fx - 0.5 * length * math.cos(heading)
                 y = fy - 0.5 * length * math.sin(heading)
-            out.append((vid, float(x), float(y), heading, speed, accel, length, info.width))
+            movement = info.movement or ""
+            out.append(
+                (vid, float(x), float(y), heading, speed, accel, length, info.width, movement)
+            )
         return out
 
     def foe_path_states(self) -> dict[str, FoePathState]:
