@@ -26,9 +26,10 @@ Definitions (footprints are oriented rectangles at the recorded samples, as :mod
   the minimum over the samples up to the second road user's entry, at most ``ttc_horizon``
   before it.
 - **DRAC** (deceleration rate to avoid a crash, Cooper & Ferguson 1976) of an area event at a
-  sample with a finite TTC: the smaller of the two road users' decelerations to stop short of
-  the predicted contact, v^2 / (2 d), d the distance each travels to it in TTC (the crash is
-  avoided if either stops).
+  sample with a finite TTC: the smaller of the decelerations to stop short of the predicted
+  contact, v^2 / (2 d), d the distance travelled to it in TTC, of the road users heading
+  towards the other there (the crash is avoided if either of those stops; a leader that
+  stops is still run into).
 - **Rear-end** (one road user on the other's path behind it, headings within
   ``rear_end_angle``): the gap along the leader's path, g = s_lead - s_follow - (L_lead +
   L_follow) / 2, closes by the predicted travels: TTC is the first tau with g + x_lead(tau) -
@@ -297,9 +298,16 @@ def path_ttc(
     _, de, df = _predicted_overlap(ego, pe, ea, foe, pf, fa, tr_, hi[:, None])
     ve = np.interp(tr_, ego.t, ego.speed)
     vf = np.interp(tr_, foe.t, foe.speed)
+    # at the predicted contact, only a road user heading towards the other avoids it by
+    # stopping (a leader that stops is still run into)
+    ex, ey, epsi = pe.pose_at(np.interp(tr_, ego.t, pe.s_of_sample) + de[:, 0])
+    fx, fy, fpsi = pf.pose_at(np.interp(tr_, foe.t, pf.s_of_sample) + df[:, 0])
+    e_towards = (fx - ex) * np.cos(epsi) + (fy - ey) * np.sin(epsi) > 0
+    f_towards = (ex - fx) * np.cos(fpsi) + (ey - fy) * np.sin(fpsi) > 0
     with np.errstate(divide="ignore", invalid="ignore"):
-        need_e = np.where(de[:, 0] > 0, ve**2 / (2.0 * de[:, 0]), np.inf)  # Cooper & Ferguson
-        need_f = np.where(df[:, 0] > 0, vf**2 / (2.0 * df[:, 0]), np.inf)
+        # Cooper & Ferguson 1976: the constant deceleration that stops it within d
+        need_e = np.where(e_towards & (de[:, 0] > 0), ve**2 / (2.0 * de[:, 0]), np.inf)
+        need_f = np.where(f_towards & (df[:, 0] > 0), vf**2 / (2.0 * df[:, 0]), np.inf)
     need = np.minimum(need_e, need_f)
     drac[rows] = np.where(hi > 0, np.where(np.isfinite(need), need, 0.0), 0.0)
     return ttc, drac
@@ -427,7 +435,8 @@ def rear_end_events(
     # the foe's place along the ego's path: its centre projected onto it
     pts = np.column_stack([foe.cx[idx], foe.cy[idx]])
     if len(pe.s) > 1:
-        s_f = pe.s[0] + Polyline(np.column_stack([pe.x, pe.y])).project_many(pts)[0]
+        line = Polyline(np.column_stack([pe.x, pe.y]))
+        s_f = pe.s[0] + line.project_many(pts, ends="extend")[0]  # behind its start: < 0
     else:
         s_f = np.full(len(idx), pe.s[0])
     v_e, a_e = np.interp(t, ego.t, ego.speed), np.interp(t, ego.t, ea)
