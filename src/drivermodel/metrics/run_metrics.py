@@ -49,7 +49,8 @@ def clean_timeseries(timeseries: pd.DataFrame) -> pd.DataFrame:
     return ts.dropna(subset=pose).reset_index(drop=True)
 
 
-def _zones(geometry: dict) -> dict[str, np.ndarray]:
+def zone_polygons(geometry: dict) -> dict[str, np.ndarray]:
+    """Conflict zone id -> its polygon (M, 2) [m], from ``geometry.json``."""
     return {
         str(z["id"]): np.asarray(z["polygon"], dtype=float)
         for z in geometry.get("conflict_zones") or []
@@ -74,7 +75,7 @@ def foe_conflicts(
     if not cleaned:
         timeseries = clean_timeseries(timeseries)
     ego = ego_track(timeseries, ego_length, ego_width)
-    zones = _zones(geometry)
+    zones = zone_polygons(geometry)
     ego_occ = {z: occupancy(ego, poly, p.bisect_tol) for z, poly in zones.items()}
     phase = timeseries["phase"].astype(str).to_numpy()
     moving = np.flatnonzero((phase != "waiting") & (phase != "approaching"))  # from the go
@@ -103,7 +104,7 @@ def conflict_table(conflicts: list[FoeConflict]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _movements(foes: pd.DataFrame) -> dict[str, str]:
+def foe_movements(foes: pd.DataFrame) -> dict[str, str]:
     """Foe id -> its movement (``foes.parquet``'s ``movement``; "" where not recorded)."""
     if foes.empty or "movement" not in foes.columns:
         return {}
@@ -152,7 +153,7 @@ def run_metrics_and_conflicts(
         out[f"ego_entered_{z}"] = bool(ego_occ[z])
     ego_accel = ts["accel"].to_numpy(float) if "accel" in ts.columns else None
     events = conflict_events(
-        ego, foe_tracks(foes), _movements(foes), _zones(geometry), p, ego_accel
+        ego, foe_tracks(foes), foe_movements(foes), zone_polygons(geometry), p, ego_accel
     )
     out |= event_summary(events)  # min_pet: over the crossing and merge events
     out["min_ttc"] = float(min((c.min_ttc for c in conflicts), default=np.inf))

@@ -44,46 +44,47 @@ def conflict_events(
 ) -> list[dict[str, Any]]:
     """PET, TTC and collision events of the run, from :mod:`drivermodel.metrics`' definitions.
 
-    One PET event per foe and conflict zone that both used (finite PET), placed at the zone's
-    centroid at the time the second road user entered it; one TTC event per foe with a finite
+    One PET event per crossing or merge event of paths that meet
+    (:mod:`drivermodel.metrics.encounters`, the events of ``min_pet``), placed at its conflict
+    area's centre at the time the second road user entered it (its ``zone`` the run's conflict
+    zone holding it, or its type); one TTC event per foe with a finite
     minimum TTC, at the time of that minimum, midway between the two; a collision at its time.
-    Only PETs up to ``pet_max`` and TTCs up to ``ttc_max`` [s] are events (a zone used again
+    Only PETs up to ``pet_max`` and TTCs up to ``ttc_max`` [s] are events (an area used again
     a minute later is no conflict). ``severe`` marks PET < ``MetricParams.pet_critical`` and
     collisions. ``ts`` is the cleaned time series (``clean_timeseries``, as ``view.data`` reads
     it).
     """
-    from drivermodel.metrics.conflict import occupancy
+    from drivermodel.metrics.encounters import conflict_events as path_events
     from drivermodel.metrics.params import MetricParams
-    from drivermodel.metrics.run_metrics import foe_conflicts
+    from drivermodel.metrics.run_metrics import foe_conflicts, foe_movements, zone_polygons
     from drivermodel.metrics.tracks import foe_tracks
 
     p = MetricParams()
     length, width = float(summary["ego_length"]), float(summary["ego_width"])
-    ego, ego_occ, conflicts = foe_conflicts(ts, foes, geometry, length, width, p, cleaned=True)
-    zones = {str(z["id"]): np.asarray(z["polygon"], float) for z in geometry["conflict_zones"]}
+    ego, _, conflicts = foe_conflicts(ts, foes, geometry, length, width, p, cleaned=True)
     tracks = {t.id: t for t in foe_tracks(foes)}
+    ego_accel = ts["accel"].to_numpy(float) if "accel" in ts.columns else None
+    areas = path_events(
+        ego, list(tracks.values()), foe_movements(foes), zone_polygons(geometry), p, ego_accel
+    )
     events: list[dict[str, Any]] = []
+    # PET: the crossing and merge events of paths that meet (min_pet's), at the area's centre
+    for e in areas[areas["type"] != "rear_end"].itertuples():
+        if not e.pet <= pet_max:
+            continue
+        events.append(
+            {
+                "kind": "PET",
+                "t": round(float(e.t), 3),
+                "value": round(float(e.pet), 3),
+                "foe": e.foe,
+                "zone": e.zone or e.type,
+                "x": round(float(e.x), 2),
+                "y": round(float(e.y), 2),
+                "severe": bool(e.pet < p.pet_critical),
+            }
+        )
     for c in conflicts:
-        for zid, value in c.pet.items():
-            if not value <= pet_max:
-                continue
-            foe_occ = occupancy(tracks[c.foe], zones[zid], p.bisect_tol)
-            t_event = pet_time(ego_occ[zid], foe_occ)
-            if t_event is None:
-                continue
-            cx, cy = zones[zid].mean(axis=0)
-            events.append(
-                {
-                    "kind": "PET",
-                    "t": round(float(t_event), 3),
-                    "value": round(float(value), 3),
-                    "foe": c.foe,
-                    "zone": zid,
-                    "x": round(float(cx), 2),
-                    "y": round(float(cy), 2),
-                    "severe": bool(value < p.pet_critical),
-                }
-            )
         if c.min_ttc <= ttc_max and math.isfinite(c.t_min_ttc):
             t = float(c.t_min_ttc)
             ex, ey, _, _ = ego.pose(np.array([t]))
