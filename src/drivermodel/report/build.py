@@ -227,10 +227,11 @@ def _ecdfs(t: SafetyThresholds) -> list[tuple[str, str, dict[str, float], bool, 
                 f"conflict {t.pet_conflict:g} s": t.pet_conflict,
             },
             False,
-            "Minimum post-encroachment time per run. Runs where no road user passed through a "
-            "conflict zone the ego used have no PET and count as never, so the height of a curve "
+            "Minimum post-encroachment time per run, over the conflict areas of paths that "
+            "cross or merge (the overlap of the two swept footprints). Runs where no road "
+            "user's path met the ego's have no PET and count as never, so the height of a curve "
             "at a threshold line is that group's conflict rate in the table above; PET 0 means "
-            "the ego and a foe were in a conflict zone at the same time.",
+            "the ego and a foe were in one conflict area at the same time.",
         ),
         (
             "min_ttc",

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from drivermodel.metrics.thresholds import SafetyThresholds
-from drivermodel.report.tables import label
+from drivermodel.report.tables import MEDIAN_METRICS, label
 
 CSS = """
 body{font-family:system-ui,sans-serif;font-size:15px;line-height:1.45;max-width:1220px;
@@ -162,9 +162,16 @@ def metric_rows(
                 extra.append(f"{int(s['n_inf'])} never")
             if s["n_missing"]:
                 extra.append(f"{int(s['n_missing'])} no value")
-            cells.append(
-                ci_cell(s["mean"], s["ci_low"], s["ci_high"], int(s["n"]), t.min_n)
-                + (f"<br><small>{', '.join(extra)}</small>" if extra else "")
-            )
+            if mname in MEDIAN_METRICS and "median" in s:
+                # a per-run extreme: its median over the runs that had one, not a mean
+                value = s["median"]
+                cell = (
+                    f"{fmt(value, 2)}<br><small>median, n={int(s['n'])}</small>"
+                    if np.isfinite(value)
+                    else f"&ndash; <small>n={int(s['n'])}</small>"
+                )
+            else:
+                cell = ci_cell(s["mean"], s["ci_low"], s["ci_high"], int(s["n"]), t.min_n)
+            cells.append(cell + (f"<br><small>{', '.join(extra)}</small>" if extra else ""))
         rows.append(cells)
     return heads, rows

@@ -176,7 +176,10 @@ def _rate_rows(c: PageContent) -> list[list[str]]:
         )
     for name, col in (
         ("went onto an open road (no conflicting traffic judged)", "no_conflicting_traffic"),
-        ("no road user through a conflict zone the ego used (no PET)", "no_conflict_zone_user"),
+        (
+            "no road user whose path crossed or merged with the ego's (no PET)",
+            "no_conflict_zone_user",
+        ),
     ):
         if col in rates:
             counts_rows.append([name, *(str(int(v)) for v in rates[col])])

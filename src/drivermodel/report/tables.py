@@ -37,6 +37,11 @@ METRICS: dict[str, str] = {
 
 GROUPS = ("phenotype", "coupling", "scenario", "network")
 
+#: per-run extremes (a run's minimum or maximum) whose table cell is the median over runs,
+#: not the mean: one run near a collision (DRAC growing without bound as TTC -> 0) would
+#: carry a mean of maxima
+MEDIAN_METRICS = frozenset({"min_pet", "min_ttc", "max_drac"})
+
 #: labels in words, with units, of the measures and events the report shows
 LABELS: dict[str, str] = {
     "decision_time": "decision time [s]",
@@ -69,6 +74,9 @@ LABELS: dict[str, str] = {
     "unsafe_gap": "went into an unsafe gap (TTA < {unsafe_gap_words})",
     "stall": "stall (no go within {stall_window:g} s)",
     "went_while_unsafe": "went while unsafe (as recorded by the run)",
+    "conflict_crossing": "a crossing conflict (PET < 1.5 s or path TTC < 1.5 s)",
+    "conflict_merge": "a merge conflict (PET < 1.5 s or path TTC < 1.5 s)",
+    "conflict_rear_end": "a rear-end conflict (path TTC < 1.5 s)",
 }
 
 #: the report's events, in order (each a boolean per finished run; see ``run_events``)
@@ -78,6 +86,9 @@ EVENTS = (
     "conflict",
     "low_ttc",
     "high_drac",
+    "conflict_crossing",
+    "conflict_merge",
+    "conflict_rear_end",
     "foe_hard_brake",
     "went_without_priority",
     "unsafe_gap",
@@ -132,6 +143,8 @@ def run_events(df: pd.DataFrame, thresholds: SafetyThresholds | None = None) -> 
     - serious_conflict / conflict: ``min_pet`` < t.pet_serious / t.pet_conflict (a run with no
       PET, inf, had no road user through a zone the ego used: not a conflict);
     - low_ttc: ``min_ttc`` < t.ttc; high_drac: ``max_drac`` > t.drac;
+    - conflict_<type> (crossing, merge, rear_end): the run had a conflict event of that SSAM
+      type (``n_conflicts_<type>`` > 0, :mod:`drivermodel.metrics.encounters`);
     - foe_hard_brake: ``foe_min_accel`` < -t.foe_brake (else ``foe_hard_brakes`` > 0);
     - went_without_priority: as recorded;
     - unsafe_gap: the recorded ``went_while_unsafe`` (t.unsafe_gap_tta None); with a number,
@@ -154,6 +167,9 @@ def run_events(df: pd.DataFrame, thresholds: SafetyThresholds | None = None) -> 
         out["low_ttc"] = _col(df, "min_ttc", np.nan) < t.ttc
     if "max_drac" in c:
         out["high_drac"] = _col(df, "max_drac", np.nan) > t.drac
+    for kind in ("crossing", "merge", "rear_end"):
+        if f"n_conflicts_{kind}" in c:
+            out[f"conflict_{kind}"] = _col(df, f"n_conflicts_{kind}", np.nan) > 0
     if "foe_min_accel" in c:
         out["foe_hard_brake"] = _col(df, "foe_min_accel", np.nan) < -t.foe_brake
     elif "foe_hard_brakes" in c:
@@ -199,7 +215,8 @@ def metrics_table(
     cols: list[str] | None = None,
     min_n: int = SafetyThresholds.min_n,
 ) -> pd.DataFrame:
-    """Long table: one row per group and metric, with n (finite values), mean, ci_low, ci_high.
+    """Long table: one row per group and metric, with n (finite values), mean, ci_low, ci_high
+    and median (of the finite values; the page shows it for ``MEDIAN_METRICS``).
 
     Only runs that finished (status "ok" or "collision") and kept the car count
     (:func:`~drivermodel.report.batch_folder.risk_runs`). PET and TTC of runs with no
@@ -230,6 +247,9 @@ def metrics_table(
                     "mean": mean,
                     "ci_low": lo,
                     "ci_high": hi,
+                    "median": float(np.median(v[np.isfinite(v)]))
+                    if np.isfinite(v).any()
+                    else np.nan,
                     "n_inf": int(np.isinf(v).sum()),
                     "n_missing": int(np.isnan(v).sum()),
                 }
@@ -248,7 +268,7 @@ def rates_table(
     car), rate ``<e>_rate`` and Wilson (1927) 95 % interval
     ``<e>_ci_low``/``<e>_ci_high`` (nan when n < ``thresholds.min_n``: too few runs). Also
     ``no_conflicting_traffic`` (went onto an open road: no gap judged) and ``no_conflict_zone_user``
-    (no road user through a conflict zone the ego used: PET inf), counted, never dropped.
+    (no road user whose path crossed or merged with the ego's: PET inf), counted, never dropped.
     The events are those of :func:`run_events`, plus ``went_while_unsafe`` as recorded.
     """
     t = thresholds or SafetyThresholds()
