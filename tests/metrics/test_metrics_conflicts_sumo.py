@@ -16,6 +16,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -23,6 +24,7 @@ import pandas as pd
 import pytest
 
 from _support import REPO
+from drivermodel.metrics import run_metrics_and_conflicts
 from drivermodel.metrics.footprint import rect_corners
 from drivermodel.scenario import load_scenario
 from drivermodel.sim import run_scenario
@@ -192,3 +194,19 @@ def test_a_concentric_right_turner_is_no_conflict(followers) -> None:
     # the lane-wide zones of its approach call it PET 0 (both in one zone's hull at once)
     assert min(v for k, v in s.items() if k.startswith("pet_W2C")) < 1.5
     assert s["n_conflicts_crossing"] == 0 and s["n_conflicts_merge"] == 0
+
+
+def test_the_written_table_is_the_metrics_of_the_run_folders_files(followers) -> None:
+    d = followers.run_dir
+    s = followers.summary
+    geometry = json.loads((d / "geometry.json").read_text())
+    metrics, events = run_metrics_and_conflicts(
+        pd.read_parquet(d / "timeseries.parquet"),
+        pd.read_parquet(d / "foes.parquet"),
+        geometry,
+        s["ego_length"],
+        s["ego_width"],
+    )
+    pd.testing.assert_frame_equal(events, pd.read_parquet(d / "conflicts.parquet"))
+    for key in ("min_pet", "n_conflicts_rear_end", "min_ttc_rear_end", "max_drac_rear_end"):
+        assert metrics[key] == s[key]

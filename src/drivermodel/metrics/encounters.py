@@ -16,7 +16,8 @@ Definitions (footprints are oriented rectangles at the recorded samples, as :mod
   at once. A road user is in the area while its footprint overlaps the other's swept footprint
   there; entries and exits are bisected between samples to ``bisect_tol``.
 - **Type** (SSAM, Gettman et al. 2008, FHWA-HRT-08-051, by the conflict angle): the angle
-  between the two headings where their footprint centres come closest within the area:
+  between the two headings at the area's centre (the pair of samples whose footprint centres'
+  midpoint is nearest the mean of those midpoints over the area's pairs):
   rear-end below ``rear_end_angle`` (30 deg), crossing above ``crossing_angle`` (85 deg), and
   between them lane-change / merge (``"merge"`` here).
 - **Path-based TTC** (time to collision, Hayward 1972) at a sample: each road user moves along
@@ -183,11 +184,25 @@ def _angle_deg(a: Array, b: Array) -> Array:
     return np.degrees(np.abs(d))
 
 
-def _knot_overlaps(
-    ego: Track, pe: _Path, foe: Track, pf: _Path
-) -> tuple[Array, Array, Array, Array]:
-    """Pairs (ego knot, foe knot) whose footprints overlap, with their headings' angle [deg]
-    and their centres' distance [m]."""
+@dataclass(frozen=True)
+class _Meeting:
+    """The two paths and the pairs (ego knot i, foe knot j) whose footprints overlap, with
+    their headings' angle [deg]."""
+
+    pe: _Path
+    pf: _Path
+    i: Array
+    j: Array
+    angle: Array
+
+
+def _meeting(ego: Track, foe: Track) -> _Meeting:
+    pe, pf = _Path.of(ego), _Path.of(foe)
+    return _Meeting(pe, pf, *_knot_overlaps(ego, pe, foe, pf))
+
+
+def _knot_overlaps(ego: Track, pe: _Path, foe: Track, pf: _Path) -> tuple[Array, Array, Array]:
+    """Pairs (ego knot, foe knot) whose footprints overlap, with their headings' angle [deg]."""
     r = 0.5 * (math.hypot(ego.length, ego.width) + math.hypot(foe.length, foe.width))
     ii, jj = [], []
     chunk = 512
@@ -204,9 +219,7 @@ def _knot_overlaps(
         b = rect_corners(pf.x[j], pf.y[j], pf.psi[j], foe.length, foe.width)
         hit = convex_overlap(a, b)
         i, j = i[hit], j[hit]
-    angle = _angle_deg(pe.psi[i], pf.psi[j])
-    dist = np.hypot(pe.x[i] - pf.x[j], pe.y[i] - pf.y[j])
-    return i, j, angle, dist
+    return i, j, _angle_deg(pe.psi[i], pf.psi[j])
 
 
 def _occupancy(
@@ -321,9 +334,12 @@ def _accel(tr: Track, accel: Array | None) -> Array:
     return np.zeros(len(tr.t))
 
 
-def _zone_of(x: float, y: float, zones: dict[str, Array]) -> str:
+def _zone_of(x: float, y: float, zones: dict[str, Array], movement: str) -> str:
+    """The conflict zone holding (x, y) [m], the foe movement's own zones first (the lane-wide
+    zones of different movements overlap); "" if none."""
     pt = np.array([[x, y]])
-    return next((z for z, poly in zones.items() if points_in_polygon(pt, poly)[0]), "")
+    order = sorted(zones, key=lambda z: not z.startswith(f"{movement}#"))
+    return next((z for z in order if points_in_polygon(pt, zones[z])[0]), "")
 
 
 def _type(angle: float, p: MetricParams) -> str:
@@ -340,6 +356,7 @@ def area_events(
     zones: dict[str, Array],
     p: MetricParams,
     ego_accel: Array | None = None,
+    meeting: _Meeting | None = None,
 ) -> list[ConflictEvent]:
     """The crossing and merge events of the ego and one foe (one per conflict area).
 
@@ -349,8 +366,8 @@ def area_events(
     the same connected set, pairs of the paths running together that come before it on both
     paths is left out. (A merge's running-together pairs come after it.)
     """
-    pe, pf = _Path.of(ego), _Path.of(foe)
-    i, j, angle, dist = _knot_overlaps(ego, pe, foe, pf)
+    mt = meeting or _meeting(ego, foe)
+    pe, pf, i, j, angle = mt.pe, mt.pf, mt.i, mt.j, mt.angle
     if len(i) == 0:
         return []
     together = angle < p.rear_end_angle
@@ -379,10 +396,9 @@ def area_events(
             pet, t_event = f_in - e_out, f_in
         else:
             pet, t_event = e_in - f_out, e_in
-        closest = np.flatnonzero(m)[np.argmin(dist[m])]
-        ang = float(angle[closest])
-        cx = float(np.mean(0.5 * (pe.x[i[m]] + pf.x[j[m]])))
-        cy = float(np.mean(0.5 * (pe.y[i[m]] + pf.y[j[m]])))
+        mx, my = 0.5 * (pe.x[i[m]] + pf.x[j[m]]), 0.5 * (pe.y[i[m]] + pf.y[j[m]])
+        cx, cy = float(np.mean(mx)), float(np.mean(my))
+        ang = float(angle[m][np.argmin(np.hypot(mx - cx, my - cy))])
         # the path-based TTC up to the second one's entry, at most a horizon before it
         t0 = max(ego.t[0], foe.t[0], t_event - p.ttc_horizon)
         t1 = min(ego.t[-1], foe.t[-1], t_event)
@@ -395,7 +411,7 @@ def area_events(
                 foe=foe.id,
                 foe_movement=movement,
                 type=_type(ang, p),
-                zone=_zone_of(cx, cy, zones),
+                zone=_zone_of(cx, cy, zones, movement),
                 t=float(t_event),
                 pet=float(pet),
                 first=first,
@@ -412,12 +428,17 @@ def area_events(
 
 
 def rear_end_events(
-    ego: Track, foe: Track, movement: str, p: MetricParams, ego_accel: Array | None = None
+    ego: Track,
+    foe: Track,
+    movement: str,
+    p: MetricParams,
+    ego_accel: Array | None = None,
+    meeting: _Meeting | None = None,
 ) -> list[ConflictEvent]:
     """The rear-end events of the ego and one foe: one per spell in which one follows the
     other on the same path with a finite TTC (see the module docstring)."""
-    pe, pf = _Path.of(ego), _Path.of(foe)
-    i, j, angle, _ = _knot_overlaps(ego, pe, foe, pf)
+    mt = meeting or _meeting(ego, foe)
+    pe, pf, j, angle = mt.pe, mt.pf, mt.j, mt.angle
     same = angle < p.rear_end_angle
     if not same.any():
         return []
@@ -498,8 +519,9 @@ def conflict_events(
     events: list[ConflictEvent] = []
     for f in foes:
         mv = movements.get(f.id, "")
-        events += area_events(ego, f, mv, zones, p, ego_accel)
-        events += rear_end_events(ego, f, mv, p, ego_accel)
+        mt = _meeting(ego, f)
+        events += area_events(ego, f, mv, zones, p, ego_accel, mt)
+        events += rear_end_events(ego, f, mv, p, ego_accel, mt)
     table = pd.DataFrame([asdict(e) for e in events], columns=list(EVENT_COLUMNS))
     return table.sort_values(["t", "foe"], kind="stable").reset_index(drop=True)
 
