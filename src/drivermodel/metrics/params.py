@@ -48,7 +48,8 @@ class MetricParams:
     interaction_radius: float = 50.0  # [m] foes farther from the ego are not interacting
     # conflict events (metrics.encounters): SSAM's types by the conflict angle (Gettman et
     # al. 2008, FHWA-HRT-08-051): rear-end below 30 deg, crossing above 85 deg, lane change
-    # (merge) between
+    # (merge) between, SSAM 2's configurable thresholds (J. Bared, FHWA, "Surrogate Safety
+    # Assessment Model (SSAM)" presentation; SSAM 1 used 2 and 45 deg)
     rear_end_angle: float = 30.0  # [deg]
     crossing_angle: float = 85.0  # [deg]
     # an event is a conflict below either: TTC 1.5 s, SSAM's default maximum TTC (Gettman &
