@@ -153,11 +153,11 @@ class _Path:
     @classmethod
     def of(cls, tr: Track) -> _Path:
         s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(tr.cx), np.diff(tr.cy)))])
+        # a sample that moved less than 1 mm since the one before joins that one's knot, so
+        # the knots' arclength increases strictly (a standing road user is one knot)
         keep = np.concatenate([[True], np.diff(s) > 1e-3])
         first = np.flatnonzero(keep)
         last = np.concatenate([first[1:] - 1, [len(s) - 1]])
-        # the knots' arclength increases strictly: a sample that moved less than 1 mm joins
-        # the knot before it
         s_k = s[first]
         return cls(s, s_k, tr.cx[first], tr.cy[first], tr.psi[first], first, last)
 
@@ -232,7 +232,7 @@ def _occupancy(
     tol: float,
 ) -> tuple[float, float]:
     """[s] when ``tr``'s footprint enters and leaves the area: its ``knots`` overlap the
-    other's footprints at ``other_knots`` (the other's swept footprint there)."""  # fmt: skip
+    other's footprints at ``other_knots`` (the other's swept footprint there)."""
     corners = rect_corners(
         other_path.x[other_knots], other_path.y[other_knots], other_path.psi[other_knots],
         other.length, other.width,
