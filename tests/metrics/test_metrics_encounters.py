@@ -10,7 +10,9 @@ import pytest
 
 from drivermodel.metrics import MetricParams
 from drivermodel.metrics.encounters import (
+    EVENT_COLUMNS,
     conflict_events,
+    event_summary,
     path_ttc,
     rear_end_ttc,
     travelled,
@@ -143,6 +145,10 @@ def test_a_follower_on_the_ego_path_is_a_rear_end_event() -> None:
     gap = 16.0 - 5.0 * 2.0  # [m] at t = 2
     assert e["drac_max"] == pytest.approx(25.0 / (2 * gap), rel=1e-9)
     assert bool(e["conflict"])  # 1.2 s is below SSAM's 1.5 s
+    s = event_summary(ev)
+    assert s["n_conflicts_rear_end"] == 1 and s["min_ttc_rear_end"] == e["ttc_min"]
+    assert s["min_ttc_path"] == e["ttc_min"] and s["max_drac_path"] == e["drac_max"]
+    assert s["min_pet"] == math.inf and s["n_conflicts_crossing"] == 0
 
 
 def test_parting_and_parallel_paths() -> None:
@@ -166,11 +172,10 @@ def test_parting_and_parallel_paths() -> None:
 
 
 def test_the_table_and_summary_columns() -> None:
-    from drivermodel.metrics.encounters import EVENT_COLUMNS, event_summary
-
     empty = conflict_events(straight("ego", times(1.0), 0, 0, 0, 1.0), [], {}, {}, P)
     assert list(empty.columns) == list(EVENT_COLUMNS)
     s = event_summary(empty)
     assert s["min_pet"] == math.inf and s["n_conflicts_rear_end"] == 0
     assert s["max_drac_crossing"] == 0.0
+    assert s["min_ttc_path"] == math.inf and s["max_drac_path"] == 0.0
     assert isinstance(pd.Series(s).to_dict(), dict)

@@ -159,3 +159,28 @@ def test_defaults_are_the_documented_values():
     assert t.min_n == 5
     # every threshold has its meaning and source written out for the report
     assert all(m for _, _, m in t.rows())
+
+
+def test_ttc_drac_and_type_rates_are_the_path_based_events_when_recorded():
+    # constant-heading TTC and DRAC say "conflict" in both runs; along the paths only run 1
+    # is on a collision course, and it is a crossing conflict
+    df = pd.DataFrame(
+        {
+            "min_ttc": [0.5, 0.5],
+            "max_drac": [80.0, 80.0],
+            "min_ttc_path": [np.inf, 1.0],
+            "max_drac_path": [0.0, 4.0],
+            "n_conflicts_crossing": [0, 1],
+            "n_conflicts_merge": [0, 0],
+            "n_conflicts_rear_end": [0, 0],
+        }
+    )
+    ev = run_events(df)
+    assert list(ev["low_ttc"]) == [False, True]
+    assert list(ev["high_drac"]) == [False, True]
+    assert list(ev["conflict_crossing"]) == [False, True]
+    assert not ev["conflict_merge"].any() and not ev["conflict_rear_end"].any()
+    # a table from before the path-based fields: the constant-heading ones
+    old = run_events(df[["min_ttc", "max_drac"]])
+    assert old["low_ttc"].all() and old["high_drac"].all()
+    assert "conflict_crossing" not in old

@@ -531,6 +531,9 @@ def event_summary(events: pd.DataFrame) -> dict[str, float | int]:
     out: dict[str, float | int] = {}
     meet = events[events["type"].isin(("crossing", "merge"))]
     out["min_pet"] = float(meet["pet"].min()) if len(meet) else math.inf  # [s]
+    # [s], [m/s^2] over every event, each type
+    out["min_ttc_path"] = float(events["ttc_min"].min()) if len(events) else math.inf
+    out["max_drac_path"] = float(events["drac_max"].max()) if len(events) else 0.0
     for kind in TYPES:
         ev = events[events["type"] == kind]
         if kind != "rear_end":

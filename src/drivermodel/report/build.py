@@ -164,7 +164,7 @@ def _write(
     gaps.to_csv(out / "offered_gaps.csv", index=False)
 
     figures: list[tuple[Path, str]] = []
-    for col, xl, lines, nan_never, caption in _ecdfs(t):
+    for col, xl, lines, nan_never, caption in _ecdfs(t, "min_ttc_path" in done.columns):
         f = ecdf_figure(done, col, xl, out / f"fig_{col}.png", shown, lines, nan_never)
         if f is not None:
             figures.append((f, caption))
@@ -206,9 +206,32 @@ def _write(
     return Report(path, summary, rates, t, damaged)
 
 
-def _ecdfs(t: SafetyThresholds) -> list[tuple[str, str, dict[str, float], bool, str]]:
+def _ecdfs(
+    t: SafetyThresholds, path_ttc: bool = True
+) -> list[tuple[str, str, dict[str, float], bool, str]]:
     """The ECDF figures: (summary column, axis label, threshold lines, whether a missing value
-    counts as never, caption)."""
+    counts as never, caption). ``path_ttc``: the table has ``min_ttc_path`` (the low-TTC
+    rate's measure, else ``min_ttc``)."""
+    ttc_ecdf = (
+        (
+            "min_ttc_path",
+            "minimum TTC along the paths [s]",
+            {f"TTC {t.ttc:g} s": t.ttc},
+            False,
+            "Minimum time to collision of the conflict events, each road user predicted along "
+            "its own path at its speed and acceleration. Runs never on a collision course "
+            "count as never; the height at the line is the low-TTC rate.",
+        )
+        if path_ttc
+        else (
+            "min_ttc",
+            "minimum TTC [s]",
+            {f"TTC {t.ttc:g} s": t.ttc},
+            False,
+            "Minimum time to collision after the go. Runs never on a collision course count as "
+            "never; the height at the line is the low-TTC rate.",
+        )
+    )
     return [
         (
             "wait_time",
@@ -233,14 +256,7 @@ def _ecdfs(t: SafetyThresholds) -> list[tuple[str, str, dict[str, float], bool, 
             "at a threshold line is that group's conflict rate in the table above; PET 0 means "
             "the ego and a foe were in one conflict area at the same time.",
         ),
-        (
-            "min_ttc",
-            "minimum TTC [s]",
-            {f"TTC {t.ttc:g} s": t.ttc},
-            False,
-            "Minimum time to collision after the go. Runs never on a collision course count as "
-            "never; the height at the line is the low-TTC rate.",
-        ),
+        ttc_ecdf,
         (
             "accepted_gap_tta",
             "accepted gap, TTA at the go [s]",

@@ -21,6 +21,8 @@ METRICS: dict[str, str] = {
     "min_pet": "s",
     "min_ttc": "s",
     "max_drac": "m/s^2",
+    "min_ttc_path": "s",
+    "max_drac_path": "m/s^2",
     "foe_hard_brakes": "-",
     "swing_width": "m",
     "opposing_encroachment": "m",
@@ -40,7 +42,7 @@ GROUPS = ("phenotype", "coupling", "scenario", "network")
 #: per-run extremes (a run's minimum or maximum) whose table cell is the median over runs,
 #: not the mean: one run near a collision (DRAC growing without bound as TTC -> 0) would
 #: carry a mean of maxima
-MEDIAN_METRICS = frozenset({"min_pet", "min_ttc", "max_drac"})
+MEDIAN_METRICS = frozenset({"min_pet", "min_ttc", "max_drac", "min_ttc_path", "max_drac_path"})
 
 #: labels in words, with units, of the measures and events the report shows
 LABELS: dict[str, str] = {
@@ -52,6 +54,8 @@ LABELS: dict[str, str] = {
     "min_pet": "minimum PET [s]",
     "min_ttc": "minimum TTC [s]",
     "max_drac": "maximum DRAC imposed on a foe [m/s\u00b2]",
+    "min_ttc_path": "minimum TTC along the paths [s]",
+    "max_drac_path": "maximum DRAC along the paths [m/s\u00b2]",
     "foe_hard_brakes": "foes' hard-braking episodes [-]",
     "swing_width": "swing width [m]",
     "opposing_encroachment": "encroachment on the opposing lane [m]",
@@ -142,7 +146,9 @@ def run_events(df: pd.DataFrame, thresholds: SafetyThresholds | None = None) -> 
       before it), read by :func:`drivermodel.metrics.outcome.collided`;
     - serious_conflict / conflict: ``min_pet`` < t.pet_serious / t.pet_conflict (a run with no
       PET, inf, had no road user through a zone the ego used: not a conflict);
-    - low_ttc: ``min_ttc`` < t.ttc; high_drac: ``max_drac`` > t.drac;
+    - low_ttc: ``min_ttc_path`` < t.ttc; high_drac: ``max_drac_path`` > t.drac (the conflict
+      events' TTC and DRAC along each road user's path; ``min_ttc`` and ``max_drac``, the
+      constant-heading ones, for a table without them);
     - conflict_<type> (crossing, merge, rear_end): the run had a conflict event of that SSAM
       type (``n_conflicts_<type>`` > 0, :mod:`drivermodel.metrics.encounters`);
     - foe_hard_brake: ``foe_min_accel`` < -t.foe_brake (else ``foe_hard_brakes`` > 0);
@@ -163,10 +169,12 @@ def run_events(df: pd.DataFrame, thresholds: SafetyThresholds | None = None) -> 
         pet = _col(df, "min_pet", np.nan)
         out["serious_conflict"] = pet < t.pet_serious
         out["conflict"] = pet < t.pet_conflict
-    if "min_ttc" in c:
-        out["low_ttc"] = _col(df, "min_ttc", np.nan) < t.ttc
-    if "max_drac" in c:
-        out["high_drac"] = _col(df, "max_drac", np.nan) > t.drac
+    ttc = "min_ttc_path" if "min_ttc_path" in c else "min_ttc"
+    if ttc in c:
+        out["low_ttc"] = _col(df, ttc, np.nan) < t.ttc
+    drac = "max_drac_path" if "max_drac_path" in c else "max_drac"
+    if drac in c:
+        out["high_drac"] = _col(df, drac, np.nan) > t.drac
     for kind in ("crossing", "merge", "rear_end"):
         if f"n_conflicts_{kind}" in c:
             out[f"conflict_{kind}"] = _col(df, f"n_conflicts_{kind}", np.nan) > 0

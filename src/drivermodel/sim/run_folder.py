@@ -107,7 +107,8 @@ SUMMARY_FIELDS: dict[str, str] = {
     "min_pet_crossing": "number", "min_pet_merge": "number", "min_ttc_crossing": "number",
     "min_ttc_merge": "number", "min_ttc_rear_end": "number", "max_drac_crossing": "number",
     "max_drac_merge": "number", "max_drac_rear_end": "number", "n_conflicts_crossing": "int",
-    "n_conflicts_merge": "int", "n_conflicts_rear_end": "int",
+    "n_conflicts_merge": "int", "n_conflicts_rear_end": "int", "min_ttc_path": "number",
+    "max_drac_path": "number",
 }  # fmt: skip
 #: the summary fields of each conflict zone, ``<prefix><zone id>``, and their kinds
 ZONE_FIELDS: dict[str, str] = {"pet_": "number", "ego_entered_": "bool"}
