@@ -129,16 +129,20 @@ def _write(
     views: bool,
 ) -> Report:
     """Write the report of a batch's summary table ``df`` into the folder ``out``."""
-    rng = np.random.default_rng(seed)
+    # one generator per table, spawned from the seed: a measure added to one table does not
+    # move the bootstrap draws of the others (the critical gaps' intervals)
+    rng_metrics, rng_pairs, rng_gaps = (
+        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(3)
+    )
     cols = group_columns(df, axes)
     done = risk_runs(df)  # finished and kept the car: the runs of the rates and the ECDFs
     # a column with one value (e.g. one scenario) groups nothing: keep it out of the labels
     shown = [c for c in cols if df[c].nunique(dropna=False) > 1] or cols[:1]
 
-    metrics = metrics_table(df, rng, n_boot, cols=cols, min_n=t.min_n)
+    metrics = metrics_table(df, rng_metrics, n_boot, cols=cols, min_n=t.min_n)
     rates = rates_table(df, t, cols=cols)
     comps = [
-        paired_comparisons(df, f, cols, rng, t, n_boot)
+        paired_comparisons(df, f, cols, rng_pairs, t, n_boot)
         for f in ("coupling", "phenotype")
         if f in cols
     ]
@@ -153,7 +157,7 @@ def _write(
     gaps_merged = merge_identical(gaps, cols)
     hcm, hcm_text = hcm_reference(batch_dir, df)
     cg, curves = (
-        critical_gap_table(gaps_merged, cols, rng, hcm, n_boot_gaps, shown)
+        critical_gap_table(gaps_merged, cols, rng_gaps, hcm, n_boot_gaps, shown)
         if not gaps.empty
         else (pd.DataFrame(), [])
     )
