@@ -129,7 +129,11 @@ def _write(
     views: bool,
 ) -> Report:
     """Write the report of a batch's summary table ``df`` into the folder ``out``."""
-    rng = np.random.default_rng(seed)
+    # one generator per table, spawned from the seed: a measure added to one table does not
+    # move the bootstrap draws of the others (the critical gaps' intervals)
+    rng_metrics, rng_pairs, rng_gaps = (
+        np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(3)
+    )
     cols = group_columns(df, axes)
     # the runs whose folders fail their readers are listed, and their traces not read
     damaged = damaged_runs(batch_dir, df)
@@ -138,10 +142,10 @@ def _write(
     # a column with one value (e.g. one scenario) groups nothing: keep it out of the labels
     shown = [c for c in cols if df[c].nunique(dropna=False) > 1] or cols[:1]
 
-    metrics = metrics_table(df, rng, n_boot, cols=cols, min_n=t.min_n)
+    metrics = metrics_table(df, rng_metrics, n_boot, cols=cols, min_n=t.min_n)
     rates = rates_table(df, t, cols=cols)
     comps = [
-        paired_comparisons(df, f, cols, rng, t, n_boot)
+        paired_comparisons(df, f, cols, rng_pairs, t, n_boot)
         for f in ("coupling", "phenotype")
         if f in cols
     ]
@@ -156,7 +160,7 @@ def _write(
     gaps_merged = merge_identical(gaps, cols)
     hcm, hcm_text = hcm_reference(batch_dir, readable)
     cg, curves = (
-        critical_gap_table(gaps_merged, cols, rng, hcm, n_boot_gaps, shown)
+        critical_gap_table(gaps_merged, cols, rng_gaps, hcm, n_boot_gaps, shown)
         if not gaps.empty
         else (pd.DataFrame(), [])
     )
@@ -167,7 +171,7 @@ def _write(
     gaps.to_csv(out / "offered_gaps.csv", index=False)
 
     figures: list[tuple[Path, str]] = []
-    for col, xl, lines, nan_never, caption in _ecdfs(t):
+    for col, xl, lines, nan_never, caption in _ecdfs(t, "min_ttc_path" in done.columns):
         f = ecdf_figure(done, col, xl, out / f"fig_{col}.png", shown, lines, nan_never)
         if f is not None:
             figures.append((f, caption))
@@ -208,9 +212,32 @@ def _write(
     return Report(path, summary, rates, t, damaged)
 
 
-def _ecdfs(t: SafetyThresholds) -> list[tuple[str, str, dict[str, float], bool, str]]:
+def _ecdfs(
+    t: SafetyThresholds, path_ttc: bool = True
+) -> list[tuple[str, str, dict[str, float], bool, str]]:
     """The ECDF figures: (summary column, axis label, threshold lines, whether a missing value
-    counts as never, caption)."""
+    counts as never, caption). ``path_ttc``: the table has ``min_ttc_path`` (the low-TTC
+    rate's measure, else ``min_ttc``)."""
+    ttc_ecdf = (
+        (
+            "min_ttc_path",
+            "minimum TTC along the paths [s]",
+            {f"TTC {t.ttc:g} s": t.ttc},
+            False,
+            "Minimum time to collision of the conflict events, each road user predicted along "
+            "its own path at its speed and acceleration. Runs never on a collision course "
+            "count as never; the height at the line is the low-TTC rate.",
+        )
+        if path_ttc
+        else (
+            "min_ttc",
+            "minimum TTC [s]",
+            {f"TTC {t.ttc:g} s": t.ttc},
+            False,
+            "Minimum time to collision after the go. Runs never on a collision course count as "
+            "never; the height at the line is the low-TTC rate.",
+        )
+    )
     return [
         (
             "wait_time",
@@ -229,19 +256,13 @@ def _ecdfs(t: SafetyThresholds) -> list[tuple[str, str, dict[str, float], bool, 
                 f"conflict {t.pet_conflict:g} s": t.pet_conflict,
             },
             False,
-            "Minimum post-encroachment time per run. Runs where no road user passed through a "
-            "conflict zone the ego used have no PET and count as never, so the height of a curve "
+            "Minimum post-encroachment time per run, over the conflict areas of paths that "
+            "cross or merge (the overlap of the two swept footprints). Runs where no road "
+            "user's path met the ego's have no PET and count as never, so the height of a curve "
             "at a threshold line is that group's conflict rate in the table above; PET 0 means "
-            "the ego and a foe were in a conflict zone at the same time.",
+            "the ego and a foe were in one conflict area at the same time.",
         ),
-        (
-            "min_ttc",
-            "minimum TTC [s]",
-            {f"TTC {t.ttc:g} s": t.ttc},
-            False,
-            "Minimum time to collision after the go. Runs never on a collision course count as "
-            "never; the height at the line is the low-TTC rate.",
-        ),
+        ttc_ecdf,
         (
             "accepted_gap_tta",
             "accepted gap, TTA at the go [s]",
