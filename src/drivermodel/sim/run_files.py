@@ -34,7 +34,7 @@ TRACE_COLUMNS = {
     "foes.parquet": ("t", "id", "x", "y", "psi", "speed", "length", "width"),
 }
 #: trace columns that hold text (every other column holds numbers or flags)
-TEXT_COLUMNS = frozenset({"phase", "gap_foe", "judged_foe", "id"})
+TEXT_COLUMNS = frozenset({"phase", "gap_foe", "judged_foe", "id", "movement"})
 #: prefixes of trace columns that hold text or flags (the coupled driver's grip states
 #: ``grip_r``, ``grip_l``: "gripped", "moving", ..., or a flag, gripped or not)
 TEXT_OR_FLAG_PREFIXES = ("grip_",)
