@@ -69,14 +69,16 @@ def test_every_participant_is_fitted_written_and_read_back(tmp_path: Path) -> No
 
 def test_each_participant_is_its_own_fit_from_its_own_seeded_starts() -> None:
     """fit_participants fits participant i alone from Generator([seed, i]) (FitSettings):
-    the same as fit_phenotype on that participant's trials; a misspelt setting is refused."""
+    the same as fit_phenotype on that participant's trials (the plain multi-start by default,
+    the global stage first when asked); a misspelt setting is refused."""
     data = _three()
-    fits = fit_participants(data, free=("theta",), n_starts=1, seed=5, window=2.0)
     part = subset(data, data.subject == "389")
-    alone = fit_phenotype(part, "neutral", ("theta",), 1, np.random.default_rng([5, 1]),
-                          window=2.0)  # fmt: skip
-    row = fits.parameters.set_index("subject").loc["389"]
-    assert row["theta"] == alone.parameters["theta"] and row["loss"] == alone.loss
+    for how in ({}, {"global_stage": True}):
+        fits = fit_participants(data, free=("theta",), n_starts=1, seed=5, window=2.0, **how)
+        alone = fit_phenotype(part, "neutral", ("theta",), 1, np.random.default_rng([5, 1]),
+                              window=2.0, global_stage=bool(how))  # fmt: skip
+        row = fits.parameters.set_index("subject").loc["389"]
+        assert row["theta"] == alone.parameters["theta"] and row["loss"] == alone.loss
     with pytest.raises(TypeError, match="n_start"):
         fit_participants(data, n_start=1)
     with pytest.raises(TypeError, match="fre"):
@@ -162,7 +164,12 @@ def test_fit_progress_reports_every_evaluation() -> None:
     res = fit_phenotype(part, free=("theta", "b0"), n_starts=2, progress=seen.append)
     assert len(seen) == res.n_evaluations
     assert [s["evaluations"] for s in seen] == list(range(1, res.n_evaluations + 1))
-    assert {s["start"] for s in seen} == {0, 1} and all(s["n_starts"] == 2 for s in seen)
+    # the global stage first (start -1), then the local search from each start in turn
+    stages = [(s["stage"], s["start"]) for s in seen]
+    n_global = res.n_global_evaluations
+    assert 0 < n_global < len(seen) and set(stages[:n_global]) == {("global", -1)}
+    assert {st for _, st in stages[n_global:]} == {0, 1} and all(s["n_starts"] == 2 for s in seen)
+    assert all(s == "local" for s, _ in stages[n_global:])
     best = [s["best"] for s in seen]
     # the best so far never rises
     assert all(b1 <= b0 for b0, b1 in zip(best, best[1:], strict=False))

@@ -14,8 +14,26 @@ likelihood). Loss ``"wls"``: the paper's weighted least squares (Ratcliff & Tuer
 sum over conditions of 4 (P_go - p_go)^2 + p_go sum_q w_q (Q_q - q_q)^2 over the go-RT
 quantiles q = 0.1, 0.3, 0.5, 0.7, 0.9 with weights 2, 2, 1, 1, 0.5.
 
-Minimisation: L-BFGS-B within parameter bounds (on a unit box), from several starts (the base
-phenotype's values and random points drawn from ``rng``); the best is kept.
+Minimisation, on the unit box of the free parameters' fittable bounds (as the components
+declare them, :mod:`registry`), in two stages:
+
+1. Global: differential evolution (Storn & Price 1997, J Global Optim 11:341-359; scipy's
+   ``differential_evolution``, strategy best1bin), its population of ``popsize`` x (free
+   parameters) members initialised by a Latin hypercube drawn from ``rng``, the base
+   phenotype's values one of them, for at most :data:`DE_MAXITER` generations. Why DE: on
+   the 7-participant trials L-BFGS-B from random points ends in the local minima where the
+   bound's collapse is pinned at its limits (k = 2, tta_crit = 8; loss 541-548 against
+   386.3 from the published values), and a grid is too coarse at any affordable size (3
+   levels of 8 parameters: 6561 points, 4 times DE's whole stage). After DE's 1640
+   evaluations (40 generations of 40 members; its best loss 406) all 8 local searches end
+   within 0.04 of 386.33.
+2. Local: L-BFGS-B from each of the ``n_starts`` best distinct members of the final
+   population; the best end is kept. Every start's end (parameters and loss) is reported,
+   and :func:`disagreement` says in one line when they differ beyond
+   :data:`LOSS_TOLERANCE` or :data:`PARAMETER_TOLERANCE`.
+
+``global_stage=False`` gives the plain multi-start: L-BFGS-B from the base phenotype's values
+and ``n_starts - 1`` points drawn uniformly from ``rng``.
 """
 
 from __future__ import annotations
@@ -27,7 +45,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
-from scipy.optimize import minimize
+from scipy.optimize import differential_evolution, minimize
 
 from drivermodel.cognition.fokker_planck import solve_fpt
 from drivermodel.cognition.gap_acceptance import QUANTILES, go_rt_mass, rt_summary
@@ -52,6 +70,21 @@ Progress = Callable[[dict[str, float]], None]
 # the grid solver's refinement for extreme drift, capped lower than for prediction: it only
 # matters far from any optimum (random starts), and a fit makes thousands of evaluations
 _FIT_MAX_SUBSTEPS = 3
+#: the starts disagree when one ends more than this fraction of the best loss above it
+LOSS_TOLERANCE = 0.01
+#: ... or when two that end within LOSS_TOLERANCE of the best differ in a free parameter by
+#: more than this fraction of its fittable range (a ridge: the data do not pin it down)
+PARAMETER_TOLERANCE = 0.05
+#: the global stage's population per free parameter, its generations at most and its
+#: relative tolerance (scipy's ``popsize``, ``maxiter``, ``tol``): 8 free parameters give 40
+#: members; on the 7-participant trials the population's losses still differ by more than
+#: ``tol`` after 40 generations (1640 evaluations): fewer (12) left one of 8 starts at 452
+DE_POPSIZE = 5
+DE_MAXITER = 40
+DE_TOL = 0.01
+#: the local stage's relative tolerance after the global stage (L-BFGS-B's ``ftol``; its
+#: default, 2.2e-9, is kept for the plain multi-start)
+LOCAL_FTOL = 1e-7
 _WLS_Q = (0.1, 0.3, 0.5, 0.7, 0.9)
 _WLS_W = np.array([2.0, 2.0, 1.0, 1.0, 0.5])
 
@@ -141,10 +174,14 @@ class FitResult:
     loss: float  # value of the loss at the optimum
     loss_name: str
     parameters: dict[str, float]  # the free parameters at the optimum
-    starts: list[tuple[dict[str, float], float]] = field(default_factory=list)  # per start
+    starts: list[tuple[dict[str, float], float]] = field(default_factory=list)  # per start:
+    # its end (the free parameters) and loss, in start order
     conditions: pd.DataFrame | None = None  # per-condition fit quality
     n_trials: int = 0
     n_evaluations: int = 0
+    n_global_evaluations: int = 0  # of n_evaluations, those of the global stage
+    global_loss: float | None = None  # the global stage's best loss (None: no global stage)
+    warning: str | None = None  # one line when the starts disagree (:func:`disagreement`)
 
 
 class _Objective:
@@ -248,6 +285,39 @@ def condition_table(ph: Phenotype, data: TrialData, window: float = 2.5, dt: flo
     return pd.DataFrame(rows)
 
 
+def disagreement(
+    starts: list[tuple[dict[str, float], float]],
+    bounds: dict[str, tuple[float, float]],
+    loss_tolerance: float = LOSS_TOLERANCE,
+    parameter_tolerance: float = PARAMETER_TOLERANCE,
+) -> str | None:
+    """One line saying how the starts' ends (``FitResult.starts``) disagree, or None: some
+    end more than ``loss_tolerance`` x |best loss| above the best, or, of those within it,
+    two differ in a parameter by more than ``parameter_tolerance`` of its range ``bounds``."""
+    if not starts:
+        return None
+    losses = np.array([f for _, f in starts])
+    best = float(losses.min())
+    near = losses <= best + loss_tolerance * abs(best)
+    parts = []
+    if not near.all():
+        parts.append(
+            f"{int((~near).sum())} of {len(starts)} starts end more than "
+            f"{loss_tolerance:.0%} above the best loss {best:.4f} (worst {losses.max():.4f})"
+        )
+    spread = []
+    for name, (lo, hi) in bounds.items():
+        v = np.array([p[name] for (p, _), ok in zip(starts, near, strict=True) if ok])
+        if (v.max() - v.min()) > parameter_tolerance * (hi - lo):
+            spread.append(f"{name} {v.min():.4g}-{v.max():.4g}")
+    if spread:
+        parts.append(
+            f"the starts within {loss_tolerance:.0%} of it differ by more than "
+            f"{parameter_tolerance:.0%} of the range in " + ", ".join(spread)
+        )
+    return "the fit's starts disagree: " + "; ".join(parts) if parts else None
+
+
 def fit_phenotype(
     data: TrialData,
     base: str | Path | Phenotype = "neutral",
@@ -262,10 +332,16 @@ def fit_phenotype(
     name: str = "fitted",
     maxiter: int = 200,
     progress: Progress | None = None,
+    global_stage: bool = True,
+    from_base: bool = True,
 ) -> FitResult:
     """Fit the ``free`` parameters of ``base`` to ``data`` (names or "slot.field" of those its
-    components declare fittable, ``base.model.fittable()``);
-    ``progress`` (if given) is told of every evaluation (see :data:`Progress`)."""
+    components declare fittable, ``base.model.fittable()``): the global stage (unless
+    ``global_stage`` is false) and then L-BFGS-B from ``n_starts`` starts (see the module
+    docstring); the base phenotype's values are a start (a member of the global stage's
+    population) unless ``from_base`` is false. Every random draw comes from ``rng``.
+    ``progress`` (if given) is told of every evaluation (see :data:`Progress`; ``stage`` is
+    "global" or "local", ``start`` -1 in the global stage)."""
     if loss not in ("nll", "wls"):
         raise ValueError(f"loss must be 'nll' or 'wls', got {loss!r}")
     base_ph = get_phenotype(base)
@@ -289,9 +365,8 @@ def fit_phenotype(
         return base_ph.with_overrides(**{k: float(v) for k, v in zip(keys, x, strict=True)})
 
     u0 = np.clip((np.array([values[k] for k in keys]) - lo) / (hi - lo), 0.0, 1.0)
-    starts = [u0] + [rng.uniform(0.05, 0.95, size=len(free)) for _ in range(max(n_starts - 1, 0))]
-    results = []
-    state = {"start": 0, "n_starts": len(starts), "iteration": 0, "best": np.inf}
+    n_starts = max(n_starts, 1)
+    state = {"stage": "global", "start": -1, "n_starts": n_starts, "iteration": 0, "best": np.inf}
 
     def loss_of(v: NDArray) -> float:
         f = obj(phen(v))
@@ -303,14 +378,38 @@ def fit_phenotype(
     def next_iteration(*_: object) -> None:
         state["iteration"] += 1
 
+    global_loss, n_global = None, 0
+    if global_stage:
+        de = differential_evolution(
+            loss_of,
+            [(0.0, 1.0)] * len(free),
+            popsize=DE_POPSIZE,
+            maxiter=DE_MAXITER,
+            tol=DE_TOL,
+            init="latinhypercube",
+            x0=u0 if from_base else None,
+            polish=False,
+            rng=rng,
+            callback=next_iteration,
+        )
+        order = np.argsort(de.population_energies, kind="stable")
+        starts = _distinct([de.population[j] for j in order], n_starts)
+        global_loss, n_global = float(de.fun), obj.n_eval
+    else:
+        first = [u0] if from_base else []
+        starts = first + [
+            rng.uniform(0.05, 0.95, size=len(free)) for _ in range(n_starts - len(first))
+        ]
+    ftol = LOCAL_FTOL if global_stage else 2.220446049250313e-09
+    results = []
     for i, u in enumerate(starts):
-        state["start"], state["iteration"] = i, 0
+        state["stage"], state["start"], state["iteration"] = "local", i, 0
         res = minimize(
             loss_of,
             u,
             method="L-BFGS-B",
             bounds=[(0.0, 1.0)] * len(free),
-            options={"maxiter": maxiter, "eps": 1e-6},
+            options={"maxiter": maxiter, "eps": 1e-6, "ftol": ftol},
             callback=next_iteration,
         )
         results.append((res.x, float(res.fun)))
@@ -322,16 +421,46 @@ def fit_phenotype(
         model=ph.model,
     )
     pars = ph.parameters()
+    ends = [
+        ({p: float(lo[i] + u[i] * (hi[i] - lo[i])) for i, p in enumerate(free)}, f)
+        for u, f in results
+    ]
     return FitResult(
         phenotype=ph,
         loss=best,
         loss_name=loss,
         parameters={p: pars[k] for p, k in zip(free, keys, strict=True)},
-        starts=[
-            ({p: float(lo[i] + u[i] * (hi[i] - lo[i])) for i, p in enumerate(free)}, f)
-            for u, f in results
-        ],
+        starts=ends,
         conditions=condition_table(ph, data, window, dt, n_cells),
         n_trials=len(data),
         n_evaluations=obj.n_eval,
+        n_global_evaluations=n_global,
+        global_loss=global_loss,
+        warning=disagreement(ends, {p: (lo[i], hi[i]) for i, p in enumerate(free)}),
     )
+
+
+def starts_table(fit: FitResult) -> pd.DataFrame:
+    """One row per start of ``fit``: ``start`` (0-based), ``loss`` at its end, ``best`` (the
+    start the fit kept), ``within_tolerance`` (its loss within :data:`LOSS_TOLERANCE` of the
+    best) and the free parameters at its end."""
+    losses = [f for _, f in fit.starts]
+    best, kept = min(losses), losses.index(min(losses))
+    rows = [
+        {"start": i, "loss": f, "best": i == kept,
+         "within_tolerance": f <= best + LOSS_TOLERANCE * abs(best)} | end
+        for i, (end, f) in enumerate(fit.starts)
+    ]  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def _distinct(points: list[NDArray], n: int) -> list[NDArray]:
+    """The first ``n`` of ``points`` (best first) that differ from those kept before; where
+    fewer differ (a converged population), the best point fills the rest."""
+    kept: list[NDArray] = []
+    for u in points:
+        if not any(np.array_equal(u, k) for k in kept):
+            kept.append(u)
+        if len(kept) == n:
+            break
+    return kept + [kept[0]] * (n - len(kept))

@@ -70,8 +70,10 @@ class FitSettings:
     """How :func:`fit_participants` and :func:`cross_validate` fit each model (their keyword
     arguments; :func:`fitting.fit_phenotype`): the parameters ``free`` of ``base``, from
     ``n_starts`` starts drawn from a Generator seeded by ``seed`` and the participant, by
-    ``loss`` ("nll" or "wls") over the decision ``window`` [s]. ``progress`` is told of every
-    evaluation, with ``subject`` (the participant's index) added."""
+    ``loss`` ("nll" or "wls") over the decision ``window`` [s]; ``global_stage``: the fit's
+    global stage first (off by default here: the plain multi-start, whose leave-one-out
+    results the module docstring gives). ``progress`` is told of every evaluation, with
+    ``subject`` (the participant's index) added."""
 
     base: str | Path | Phenotype = "neutral"
     free: tuple[str, ...] = DEFAULT_FREE
@@ -80,13 +82,14 @@ class FitSettings:
     loss: str = "nll"
     window: float = 2.5  # [s]
     progress: Progress | None = None
+    global_stage: bool = False
 
     def fit(self, data: TrialData, i: int, stream: int, name: str) -> FitResult:
         """Fit ``data`` for participant ``i``, the starts drawn from Generator([seed, stream])."""
         rng = np.random.default_rng([self.seed, stream])
         return fit_phenotype(
             data, self.base, self.free, self.n_starts, rng, self.loss, self.window, name=name,
-            progress=_tagged(self.progress, i),
+            progress=_tagged(self.progress, i), global_stage=self.global_stage,
         )  # fmt: skip
 
 
