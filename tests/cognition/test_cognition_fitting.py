@@ -6,6 +6,7 @@ import importlib.util
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from drivermodel.cognition import (
@@ -14,7 +15,13 @@ from drivermodel.cognition import (
     predict_gap_acceptance,
     simulate_gap_trials,
 )
-from drivermodel.cognition.fitting import FIT_PARAMETERS, TrialData, fit_phenotype, load_trials
+from drivermodel.cognition.fitting import (
+    FIT_PARAMETERS,
+    TrialData,
+    disagreement,
+    fit_phenotype,
+    load_trials,
+)
 from drivermodel.errors import InputError
 
 HERE = Path(__file__).parent
@@ -167,3 +174,80 @@ def test_cli_exit_code_2_on_bad_input(tmp_path, capsys):
 
     assert main(["fit", str(tmp_path / "none.csv"), "--out", str(tmp_path / "x.toml")]) == 2
     assert "cannot read" in capsys.readouterr().err
+
+
+def test_disagreement_by_loss_and_by_parameter():
+    bounds = {"theta": (4.0, 20.0), "b0": (0.3, 3.0)}
+    agree = [({"theta": 10.0, "b0": 1.0}, 386.3), ({"theta": 10.5, "b0": 1.1}, 388.0)]
+    assert disagreement(agree, bounds) is None  # 0.44 % apart; 3 % and 3.7 % of the ranges
+    by_loss = agree + [({"theta": 12.0, "b0": 2.0}, 391.0)]  # 1.2 % above the best
+    msg = disagreement(by_loss, bounds)
+    assert msg is not None and "\n" not in msg
+    assert "1 of 3 starts end more than 1% above the best loss 386.3000" in msg
+    assert "differ" not in msg  # the outlier's parameters are not compared
+    ridge = agree + [({"theta": 10.0, "b0": 1.2}, 386.5)]  # b0 0.2 apart: 7.4 % of its range
+    msg = disagreement(ridge, bounds)
+    assert msg is not None and "above the best" not in msg and "b0 1-1.2" in msg
+    assert "theta" not in msg
+    assert disagreement(ridge, bounds, parameter_tolerance=0.08) is None
+
+
+def _one_participant():
+    return load_trials(DATA, participant="129")
+
+
+def test_fit_is_deterministic_for_a_seed_and_reports_every_start():
+    d = _one_participant()
+    kw = dict(free=("theta", "b0"), n_starts=3)
+    a = fit_phenotype(d, **kw, rng=np.random.default_rng(7))
+    b = fit_phenotype(d, **kw, rng=np.random.default_rng(7))
+    assert a.starts == b.starts and a.loss == b.loss and a.n_evaluations == b.n_evaluations
+    assert len(a.starts) == 3 and a.loss == min(f for _, f in a.starts)
+    assert 0 < a.n_global_evaluations < a.n_evaluations
+    assert a.global_loss is not None and a.loss <= a.global_loss
+    # distinct members of the global stage's population: the starts' ends are not one point
+    assert len({tuple(end.values()) for end, _ in a.starts}) == 3
+    plain = fit_phenotype(d, **kw, rng=np.random.default_rng(7), global_stage=False)
+    assert plain.n_global_evaluations == 0 and plain.global_loss is None
+
+
+def test_cli_fit_prints_and_writes_every_start(tmp_path, capsys):
+    out = tmp_path / "p129.toml"
+    argv = [str(DATA), "--out", str(out), "--participant", "129", "--free", "theta,b0"]
+    assert _run_cli([*argv, "--starts", "3", "--no-progress"]) == 0
+    text = capsys.readouterr().out
+    lines = [ln for ln in text.splitlines() if ln.startswith("  start ")]
+    assert len(lines) == 3 and all("theta = " in ln and "b0 = " in ln for ln in lines)
+    assert "global stage" in text
+    table = pd.read_csv(tmp_path / "p129.starts.csv")
+    assert list(table.columns) == ["start", "loss", "best", "within_tolerance", "theta", "b0"]
+    assert len(table) == 3 and table["best"].sum() == 1
+    printed = [float(ln.split("loss ")[1].split(":")[0]) for ln in lines]
+    assert table["loss"].to_numpy() == pytest.approx(printed, abs=1e-4)
+    # the warning line is there exactly when the written ends disagree (to 4 decimals printed)
+    ends = [({"theta": r.theta, "b0": r.b0}, r.loss) for r in table.itertuples()]
+    expected = disagreement(ends, {p: FIT_PARAMETERS[p][1:] for p in ("theta", "b0")})
+    warned = [ln for ln in text.splitlines() if ln.startswith("warning: ")]
+    assert warned == ([f"warning: {expected}"] if expected else [])
+    assert "p129.starts.csv" in out.read_text()
+    # --no-global: the plain multi-start, said in the file
+    assert _run_cli([*argv, "--starts", "2", "--no-progress", "--no-global"]) == 0
+    assert "global stage" not in capsys.readouterr().out
+    assert "no global stage" in out.read_text()
+
+
+@pytest.mark.slow
+def test_fit_from_random_starts_reaches_the_published_starts_optimum():
+    # 8 starts, none at the published parameters (without the global stage they end at
+    # 541-548 while the published start reaches 386.3): every start ends within 1 % of the
+    # best, or the fit says they disagree; the best is within 0.5 of the published start's
+    d = load_trials(DATA)
+    published = fit_phenotype(d, n_starts=1, global_stage=False)
+    fit = fit_phenotype(d, n_starts=8, rng=np.random.default_rng(0), from_base=False)
+    losses = np.array([f for _, f in fit.starts])
+    assert len(losses) == 8 and fit.loss == losses.min()
+    if np.any(losses > fit.loss * 1.01):
+        assert fit.warning is not None and "above the best loss" in fit.warning
+    else:
+        assert fit.warning is None or "above the best loss" not in fit.warning
+    assert abs(fit.loss - published.loss) <= 0.5, (fit.loss, published.loss)

@@ -1,7 +1,11 @@
 """``drivermodel fit DATA.csv [--out FITTED.toml]``: fit a phenotype to gap-acceptance trials.
 
 Without ``--out`` the phenotype goes to ``<DATA stem>.fitted.toml`` beside the data (a folder
-``<DATA stem>.fitted/`` with ``--participant all``); the path written is printed.
+``<DATA stem>.fitted/`` with ``--participant all``); the path written is printed. A single fit
+(group or ``--participant ID``) runs the global stage and then the local search from
+``--starts`` starts (``cognition.fitting``), prints every start's end (loss and parameters)
+and, when they disagree beyond the stated tolerances, a one-line warning; the ends also go to
+``<OUT stem>.starts.csv`` beside the phenotype.
 ``--participant all [--cv]``: fit every participant (one phenotype TOML each, the parameters'
 spread and per-condition fit quality as CSV), and with ``--cv`` the leave-one-participant-out
 cross-validation (``drivermodel.cognition.participants``). The fit's progress (start,
@@ -86,8 +90,19 @@ def add_parser(subparsers: argparse._SubParsersAction) -> None:
         default="nll",
         help="negative log-likelihood (default) or the paper's WLS",
     )
-    p.add_argument("--starts", type=int, default=4, help="number of optimiser starts (default 4)")
-    p.add_argument("--seed", type=int, default=0, help="seed for the random starts")
+    p.add_argument(
+        "--starts",
+        type=int,
+        default=4,
+        help="number of local-search starts (default 4): the best distinct members of the "
+        "global stage's population (with --no-global: the base phenotype and random points)",
+    )
+    p.add_argument(
+        "--no-global",
+        action="store_true",
+        help="skip the global stage (differential evolution) of a single fit",
+    )
+    p.add_argument("--seed", type=int, default=0, help="seed for the global stage and the starts")
     p.add_argument("--window", type=float, default=2.5, help="decision window [s] (default 2.5)")
     p.add_argument(
         "--max-go-rt",
@@ -127,8 +142,9 @@ class _Bar:
         post = {}
         if self.n_participants:
             post["participant"] = f"{self.subject + 1}/{self.n_participants}"
+        global_stage = state.get("stage") == "global"
         post |= {
-            "start": f"{state['start'] + 1}/{state['n_starts']}",
+            "start": "global" if global_stage else f"{state['start'] + 1}/{state['n_starts']}",
             "iter": state["iteration"],
             "best": f"{self.best:.4f}",
         }
@@ -156,6 +172,7 @@ def run(args: argparse.Namespace) -> int:
         fit_phenotype,
         fittable_of,
         load_trials,
+        starts_table,
     )
     from drivermodel.cognition.phenotypes import get_phenotype
 
@@ -199,26 +216,41 @@ def run(args: argparse.Namespace) -> int:
             window=args.window,
             name=args.name or args.out.stem,
             progress=bar,
+            global_stage=not args.no_global,
         )
     elapsed = time.perf_counter() - t0
-    print(
-        f"fit ({args.loss}, {args.starts} starts, {res.n_evaluations} evaluations): {elapsed:.1f} s"
+    stage = (
+        f"global stage {res.n_global_evaluations} evaluations, best {res.global_loss:.4f}; "
+        if res.global_loss is not None
+        else ""
     )
-    for i, (_, f) in enumerate(res.starts):
-        print(f"  start {i}: loss {f:.4f}")
+    print(
+        f"fit ({args.loss}, {stage}{args.starts} starts, {res.n_evaluations} evaluations): "
+        f"{elapsed:.1f} s"
+    )
+    for i, (end, f) in enumerate(res.starts):
+        print(f"  start {i}: loss {f:.4f}: " + ", ".join(f"{k} = {v:.4g}" for k, v in end.items()))
+    if res.warning:
+        print(f"warning: {res.warning}")
     print("parameters: " + ", ".join(f"{k} = {v:.4g}" for k, v in res.parameters.items()))
     print(f"loss: {res.loss:.4f}")
     cols = ["tta", "distance", "n", "p_go_obs", "p_go_pred", "p_go_z", "rt_mean_obs",
             "rt_mean_pred", "rt_q10_obs", "rt_q10_pred", "rt_q90_obs", "rt_q90_pred"]  # fmt: skip
     print(res.conditions[cols].to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    starts_path = args.out.with_name(args.out.stem + ".starts.csv")
     header = (
         f"Written by drivermodel fit from {args.data} ({who}, {len(data)} trials, free "
         f"{','.join(free)}, loss {args.loss} = {res.loss:.4f}, {args.starts} starts, seed "
-        f"{args.seed})."
+        f"{args.seed}{', no global stage' if args.no_global else ''}); every start's end "
+        f"in {starts_path.name}."
     )
+    if res.warning:
+        header += f"\nWarning: {res.warning}."
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(res.phenotype.to_toml(header), encoding="utf-8")
     print(f"wrote {args.out}")
+    starts_table(res).to_csv(starts_path, index=False)
+    print(f"wrote {starts_path}")
     return 0
 
 
