@@ -24,7 +24,9 @@ declare them, :mod:`registry`), in two stages:
    the 7-participant trials L-BFGS-B from random points ends in the local minima where the
    bound's collapse is pinned at its limits (k = 2, tta_crit = 8; loss 541-548 against
    386.3 from the published values), and a grid is too coarse at any affordable size (3
-   levels of 8 parameters: 6561 points, 4 times DE's whole stage). After DE's 1640
+   levels of 8 parameters: 6561 points, 4 times DE's whole stage) and a one-off Latin
+   hypercube is not enough (400 points, L-BFGS-B from the best 8: one reached 386.4, seven
+   541-548). After DE's 1640
    evaluations (40 generations of 40 members; its best loss 406) all 8 local searches end
    within 0.04 of 386.33.
 2. Local: L-BFGS-B from each of the ``n_starts`` best distinct members of the final
