@@ -26,9 +26,9 @@ declare them, :mod:`registry`), in two stages:
    386.3 from the published values), and a grid is too coarse at any affordable size (3
    levels of 8 parameters: 6561 points, 4 times DE's whole stage) and a one-off Latin
    hypercube is not enough (400 points, L-BFGS-B from the best 8: one reached 386.4, seven
-   541-548). After DE's 1640
-   evaluations (40 generations of 40 members; its best loss 406) all 8 local searches end
-   within 0.04 of 386.33.
+   541-548). After DE's 1640 evaluations (40 generations of 40 members; its best loss 406,
+   seed 0, no member at the published values) all 8 local searches end within 0.05 of
+   386.33.
 2. Local: L-BFGS-B from each of the ``n_starts`` best distinct members of the final
    population; the best end is kept. Every start's end (parameters and loss) is reported,
    and :func:`disagreement` says in one line when they differ beyond
@@ -66,9 +66,11 @@ DEFAULT_FREE = ("alpha", "beta", "theta", "b0", "k", "tta_crit", "mu", "sigma")
 #: participants' raw proportions most clearly (0.154 vs 0.161 mean RMSE, better for 6 of 7;
 #: all 8 free: 0.161 vs 0.161, 3 of 7; analysis/phenotype_candidates/README.md)
 PARTICIPANT_FREE = ("alpha", "theta", "b0", "mu")
-#: a fit's progress report: called after every loss evaluation with start (0-based), n_starts,
-#: evaluations (so far, all starts), iteration (of this start's optimiser), loss and best
-Progress = Callable[[dict[str, float]], None]
+#: a fit's progress report: called after every loss evaluation with stage ("global" or
+#: "local"), start (0-based; -1 in the global stage), n_starts, evaluations (so far, both
+#: stages), iteration (of this start's optimiser; the generation in the global stage), loss
+#: and best
+Progress = Callable[[dict[str, float | str]], None]
 # the grid solver's refinement for extreme drift, capped lower than for prediction: it only
 # matters far from any optimum (random starts), and a fit makes thousands of evaluations
 _FIT_MAX_SUBSTEPS = 3
