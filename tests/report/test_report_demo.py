@@ -90,3 +90,7 @@ def test_critical_gap_estimators_agree_at_the_two_way_stop(tmp_path):
         assert r["raff_ci_low"] <= r["ml_critical_gap"] <= r["raff_ci_high"], r.to_dict()
         assert r["offered"] >= 20 and r["rejected"] > 0
     assert np.all(cg["hcm_critical_gap"] == 7.1)  # minor-road left turn at a two-way stop
+    # a fit whose spread sits at its search's lower bound (sigma of ln t_c = 0.05) is flagged
+    at_bound = np.isclose(cg["ml_sigma_log"].to_numpy(float), 0.05)
+    assert at_bound.any()  # the conservative and distracted groups' gaps separate
+    assert (cg["ml_at_bound"].to_numpy(bool) == at_bound).all()

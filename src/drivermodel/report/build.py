@@ -77,7 +77,9 @@ def build(
     seed: int = 0,
     thresholds: SafetyThresholds | None = None,
     n_boot: int = 2000,
-    n_boot_gaps: int = 400,
+    # 1000: percentile intervals need ~1000 resamples for stable ends (Efron & Tibshirani
+    # 1993, ch. 19); at 400 an at-bound fit's upper end moved by 0.06 s with the seed
+    n_boot_gaps: int = 1000,
     views: bool = False,
 ) -> Report:
     """:func:`build_report`, returning the :class:`Report` (HTML path and summary numbers).

@@ -153,6 +153,9 @@ def critical_gap_table(
             "ml_boot_ok": mle_ci[2],
             "ml_sigma_log": mle["sigma"],
             "ml_note": mle["reason"],
+            # the spread at its search's lower bound (every rejected gap below every accepted
+            # one): the data fix an interval, the estimate is its most likely point
+            "ml_at_bound": bool(mle["at_bound"]),
             "raff_critical_gap": raff["critical_gap"],
             "raff_ci_low": raff_ci[0],
             "raff_ci_high": raff_ci[1],

@@ -65,6 +65,13 @@ class PageContent:
     runs_html: list[str]  # the runs (and the runs behind each conflict) with their viewers
 
 
+#: under a maximum-likelihood critical gap whose spread sits at its search's lower bound
+AT_BOUND_NOTE = (
+    "<br><small>spread at its lower bound: every rejected gap is shorter than every accepted "
+    "one, so the data fix an interval and this is its most likely point</small>"
+)
+
+
 def _cg_lookup(cg: pd.DataFrame, row: pd.Series, cols: list[str]) -> pd.Series | None:
     """The critical-gap row of a group (its coupling may be merged as "weak = strong")."""
     if cg.empty:
@@ -115,6 +122,7 @@ def summary_table(
         summary_rows.append(rec)
         if cgr is not None and np.isfinite(cgr["ml_critical_gap"]):
             cg_cell = critical_gap_cell(cgr, "ml", int(cgr["drivers_ml"]), t.min_n, n_boot_gaps)
+            cg_cell += AT_BOUND_NOTE if cgr.get("ml_at_bound", False) else ""
         elif cgr is not None and np.isfinite(cgr["raff_critical_gap"]):
             note = html.escape(cgr["ml_note"])
             raff = cgr["raff_critical_gap"]
@@ -228,6 +236,7 @@ def _critical_gap_rows(c: PageContent) -> list[list[str]]:
                     else ""
                 ),
                 critical_gap_cell(r, "ml", int(r["drivers_ml"]), t.min_n, n_boot_gaps)
+                + (AT_BOUND_NOTE if r.get("ml_at_bound", False) else "")
                 if np.isfinite(r["ml_critical_gap"])
                 else f"&ndash;<br><small>{html.escape(r['ml_note'])}</small>",
                 critical_gap_cell(r, "raff", int(r["runs"]), t.min_n, n_boot_gaps)
