@@ -5,7 +5,7 @@
 Writes the run's viewer (``drivermodel view``) and photographs it at time ``T`` [s] (default:
 the middle of the ``turning`` phase) with Debian's ``chromium`` driven by Playwright (the
 ``test`` extra). ``--run SCENARIO`` first runs that scenario into RUN_DIR's parent and uses
-the new run folder. The README's figure is
+the new run folder. The figure of docs/outputs.md is
 ``python analysis/view_screenshot.py runs --run scenarios/coupled_allway.toml
 --out analysis/figures/view_coupled_allway.png``.
 """

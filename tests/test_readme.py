@@ -8,6 +8,10 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 README = (REPO / "README.md").read_text()
+#: the README and the pages it links: their examples are held to the repository's files
+DOCS = README + "".join(
+    p.read_text() for p in sorted((REPO / "docs").glob("*.md")) + [REPO / "CHANGELOG.md"]
+)
 FENCE = re.compile(r"^```(\w*)\n(.*?)^```$", re.S | re.M)
 
 
@@ -59,8 +63,8 @@ def test_quick_start_gives_two_commands_and_ci_runs_them_as_written():
 
 
 def test_toml_snippets_parse_and_are_in_their_files():
-    blocks = _blocks(README, "toml")
-    assert blocks, "the README has TOML examples"
+    blocks = _blocks(DOCS, "toml")
+    assert blocks, "the README and docs/ have TOML examples"
     for block in blocks:
         path = _named_file(block)
         snippet = tomllib.loads(block)  # parses
@@ -68,8 +72,8 @@ def test_toml_snippets_parse_and_are_in_their_files():
 
 
 def test_python_snippets_parse_and_are_their_files():
-    blocks = _blocks(README, "python")
-    assert blocks, "the README has Python examples"
+    blocks = _blocks(DOCS, "python")
+    assert blocks, "the README and docs/ have Python examples"
     for block in blocks:
         path = _named_file(block)
         compile(block, str(path), "exec")
@@ -78,7 +82,7 @@ def test_python_snippets_parse_and_are_their_files():
 
 def test_every_fenced_example_is_a_file_a_command_or_output():
     # toml/python: files (checked above); bash: commands; unlabelled: printed output
-    kinds = {kind for kind, _ in FENCE.findall(README)}
+    kinds = {kind for kind, _ in FENCE.findall(DOCS)}
     assert kinds <= {"toml", "python", "bash", ""}, kinds
 
 
@@ -88,3 +92,13 @@ def test_the_contained_check_can_fail():
     except AssertionError:
         return
     raise AssertionError("a snippet with a field the file lacks passed")
+
+
+def test_the_readme_links_resolve():
+    """Every relative link and image of the README and docs/ names a file of the repository."""
+    link = re.compile(r"\]\(([^)#]+)(#[^)]*)?\)")
+    for page in [REPO / "README.md", REPO / "CHANGELOG.md", *sorted((REPO / "docs").glob("*.md"))]:
+        for target, _ in link.findall(page.read_text()):
+            if target.startswith(("http://", "https://")):
+                continue
+            assert (page.parent / target).exists(), f"{page.name} links {target}, not a file"

@@ -5,8 +5,8 @@ footprints see: the four-way-stop demo, aggressive-weak, seed 10, with the per-a
 after the exit (``control_lost``) and the car, across the centre line, overlaps an oncoming
 foe's footprint without SUMO reporting contact (measured 2026-12-25: ``collision_sumo``
 false, ``collision_footprint`` true at 45.2 s). The summary, the one-line run report, the
-plot's title, the viewer's status, the report and the README's four-way-stop table all say
-"collision: yes", with its source and phase.
+plot's title, the viewer's status, the report and the four-way-stop table of docs/findings.md
+all say "collision: yes", with its source and phase.
 """
 
 from __future__ import annotations
@@ -135,7 +135,7 @@ def test_every_consumer_gives_the_same_answer(run, tmp_path, capsys) -> None:
     from drivermodel.report.tables import run_events
 
     assert run_events(pd.DataFrame([row]))["collision"].tolist() == [True]
-    # the README's four-way-stop table (analysis/coupled_findings.py)
+    # the four-way-stop table of docs/findings.md (analysis/coupled_findings.py)
     spec = importlib.util.spec_from_file_location(
         "coupled_findings", REPO / "analysis" / "coupled_findings.py"
     )

@@ -49,7 +49,7 @@ class Traffic(Protocol):
     def collisions(self) -> Sequence[CollisionRecord]: ...
 
 
-#: ego trace columns every driver produces (see the run-folder contract in README.md)
+#: ego trace columns every driver produces (see the run-folder contract in docs/outputs.md)
 BASE_COLUMNS = (
     "t",
     "phase",

@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     import pandas as pd
     import pyarrow as pa
 
-#: the files of a run folder its readers need (the README's run-folder contract)
+#: the files of a run folder its readers need (the run-folder contract, docs/outputs.md)
 RUN_FILES = ("summary.json", "timeseries.parquet", "foes.parquet", "geometry.json")
 #: the columns each trace must have (the ego's time and pose; each foe's, its id and size)
 TRACE_COLUMNS = {

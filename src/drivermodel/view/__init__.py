@@ -2,7 +2,7 @@
 junction and its road users, the steering wheel and both arms with their muscle activations,
 the decision against its bounds), and the same as a video (MP4 or GIF).
 
-Reads only a run folder's files (the README's run-folder contract).
+Reads only a run folder's files (the run-folder contract, docs/outputs.md).
 """
 
 from drivermodel.view.data import build_payload, check_run_dir
