@@ -110,11 +110,23 @@ def test_fit_recovers_known_parameters():
 
 @pytest.mark.slow
 def test_fit_recovers_all_eight_parameters():
-    # all 8 free parameters, 9000 simulated trials, 2 starts: each within 10 %
+    """All 8 free parameters, 9000 simulated trials, 2 starts: the local search from the base
+    phenotype recovers each within 10 %. The global stage finds a lower loss than the true
+    parameters' (measured 738.52 against 740.08; the plain search 738.57) at b0 = 1.06,
+    k = 0.23, tta_crit = 6.5: the bound's start, collapse rate and collapse onset trade off
+    along a ridge these data do not pin down, so recovering those three within 10 % is a
+    property of the start, not of the data (their intervals would say so)."""
     true = get_phenotype("neutral", alpha=1.4, theta=9.5, b0=0.8, mu=0.33)
     data = simulated_trials(true, 1000, seed=123)
-    fit = fit_phenotype(data, n_starts=2)
+    fit = fit_phenotype(data, n_starts=2, global_stage=False)
     _check_recovery(fit, true, 0.10)
+    at_truth = fit_phenotype(data, base=true, n_starts=1, maxiter=0, global_stage=False).loss
+    best = fit_phenotype(data, n_starts=2)  # with the global stage
+    assert best.loss <= min(fit.loss, at_truth) + 1e-6
+    tp = true.parameters()
+    for name in ("alpha", "theta", "mu"):  # the parameters off the ridge: still recovered
+        target = tp[FIT_PARAMETERS[name][0]]
+        assert best.parameters[name] == pytest.approx(target, rel=0.10), name
 
 
 def test_wls_loss_runs_and_improves_on_its_start():
