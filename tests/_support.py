@@ -109,3 +109,32 @@ def synthetic_folder(out: Path, n: int = 6) -> list[dict]:
     (out / "plan.json").write_text(json.dumps(plan))
     write_summary(out, plan)
     return plan
+
+
+def ramp_hold_back(t: float, ramp: float, peak: float) -> tuple[float, float, float]:
+    """A scripted wheel target at t [s]: 0 -> peak [rad] in a minimum-jerk ramp of ramp [s],
+    held 1 s, back to 0 in another ramp; (angle [rad], rate [rad/s], acceleration [rad/s^2])."""
+    from drivermodel.body.regrip import min_jerk
+
+    if t < ramp:
+        s, ds, dds = min_jerk(t / ramp)
+        return peak * s, peak * ds / ramp, peak * dds / ramp**2
+    if t < ramp + 1.0:
+        return peak, 0.0, 0.0
+    s, ds, dds = min_jerk((t - ramp - 1.0) / ramp)
+    return peak * (1 - s), -peak * ds / ramp, -peak * dds / ramp**2
+
+
+def truncate(path: Path) -> None:
+    """Cut a file to half its bytes (a damaged file: a write that stopped midway)."""
+    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+
+
+def retype_column(path: Path, column: str, value: object) -> None:
+    """Rewrite a Parquet trace with ``column`` holding ``value`` (another type) in every row."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(path)
+    i = table.schema.get_field_index(column)
+    pq.write_table(table.set_column(i, column, pa.array([value] * len(table))), path)

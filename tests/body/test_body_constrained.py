@@ -9,12 +9,13 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from _support import ramp_hold_back
 from drivermodel.body import Body, BodyParams
 from drivermodel.body.constrained import _f_velocity, active_force_slope
 from drivermodel.body.multibody import grip_constraints
 from drivermodel.body.muscles import P_A_F, P_F_LEN, P_L_OPT, P_V_MAX
 from drivermodel.body.planar import C_HELD, C_KD, C_KP, C_PSI
-from drivermodel.body.regrip import ARM26_ELBOW_RANGE, ARM26_SHOULDER_RANGE, min_jerk
+from drivermodel.body.regrip import ARM26_ELBOW_RANGE, ARM26_SHOULDER_RANGE
 from drivermodel.errors import InputError
 
 
@@ -126,13 +127,7 @@ def _scripted_turn(law: str, ramp: float = 2.0, peak: float = 3.5) -> dict[str, 
     dt, n = 1e-3, int(round((2 * ramp + 2.0) / 1e-3))
 
     def target(t):
-        if t < ramp:
-            s, ds, dds = min_jerk(t / ramp)
-            return peak * s, peak * ds / ramp, peak * dds / ramp**2
-        if t < ramp + 1.0:
-            return peak, 0.0, 0.0
-        s, ds, dds = min_jerk((t - ramp - 1.0) / ramp)
-        return peak * (1 - s), -peak * ds / ramp, -peak * dds / ramp**2
+        return ramp_hold_back(t, ramp, peak)
 
     err, q = [], []
     for i in range(n):

@@ -25,13 +25,13 @@ import math
 import numpy as np
 import pytest
 
+from _support import ramp_hold_back
 from drivermodel.body import Body, BodyParams
 from drivermodel.body.regrip import (
     ARM26_ELBOW_RANGE,
     ARM26_SHOULDER_RANGE,
     HOLDING,
     RegripPlanner,
-    min_jerk,
     reach_arc,
 )
 from drivermodel.errors import InputError
@@ -43,13 +43,7 @@ DT = 1e-3  # [s]
 
 
 def _target(t: float, ramp: float) -> tuple[float, float, float]:
-    if t < ramp:
-        s, ds, dds = min_jerk(t / ramp)
-        return PEAK * s, PEAK * ds / ramp, PEAK * dds / ramp**2
-    if t < ramp + 1.0:
-        return PEAK, 0.0, 0.0
-    s, ds, dds = min_jerk((t - ramp - 1.0) / ramp)
-    return PEAK * (1 - s), -PEAK * ds / ramp, -PEAK * dds / ramp**2
+    return ramp_hold_back(t, ramp, PEAK)
 
 
 def _run(strategy: str, ramp: float) -> dict[str, np.ndarray]:

@@ -10,33 +10,28 @@ import os
 import time
 
 import pandas as pd
-import pyarrow as pa
-import pyarrow.parquet as pq
 import pytest
 
-from _support import batch_file, complete_run_folder, one_line, synthetic_folder, tree
+from _support import (
+    batch_file,
+    complete_run_folder,
+    one_line,
+    retype_column,
+    synthetic_folder,
+    tree,
+    truncate,
+)
 from drivermodel.batch.store import LOCK_NAME, run_status, summary_table, write_summary
 from drivermodel.cli import main as cli_main
-
-
-def _retype(path, column, value) -> None:
-    table = pq.read_table(path)
-    i = table.schema.get_field_index(column)
-    pq.write_table(table.set_column(i, column, pa.array([value] * len(table))), path)
-
-
-def _half(path) -> None:
-    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
-
 
 #: damage of one run's file -> (file, words the report's line on the run must hold)
 RUN_DAMAGES = {
     "geometry_empty": ("geometry.json", lambda p: p.write_bytes(b""), "empty"),
-    "geometry_truncated": ("geometry.json", _half, "in JSON"),
+    "geometry_truncated": ("geometry.json", truncate, "in JSON"),
     "geometry_shape": ("geometry.json", lambda p: p.write_text('{"lanes": []}'), "lanes"),
     "timeseries_empty": ("timeseries.parquet", lambda p: p.write_bytes(b""), "empty"),
-    "timeseries_truncated": ("timeseries.parquet", _half, "Parquet"),
-    "timeseries_text_t": ("timeseries.parquet", lambda p: _retype(p, "t", "0"), "column t"),
+    "timeseries_truncated": ("timeseries.parquet", truncate, "Parquet"),
+    "timeseries_text_t": ("timeseries.parquet", lambda p: retype_column(p, "t", "0"), "column t"),
     "foes_no_id": (
         "foes.parquet",
         lambda p: pd.DataFrame({"t": [0.0]}).to_parquet(p),

@@ -10,24 +10,11 @@ import time
 from pathlib import Path
 
 import pandas as pd
-import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from _support import one_line, tree
+from _support import one_line, retype_column, tree, truncate
 from drivermodel.cli import main as cli_main
-
-
-def _truncate(path: Path) -> None:
-    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
-
-
-def _retype(path: Path, column: str, value: object) -> None:
-    """Rewrite a Parquet trace with ``column`` holding ``value`` (another type) in every row."""
-    table = pq.read_table(path)
-    i = table.schema.get_field_index(column)
-    table = table.set_column(i, column, pa.array([value] * len(table)))
-    pq.write_table(table, path)
 
 
 def _json_edit(path: Path, **changes: object) -> None:
@@ -39,7 +26,7 @@ def _json_edit(path: Path, **changes: object) -> None:
 #: damage -> (file it is in, words the refusal must hold)
 DAMAGES = {
     "summary_empty": ("summary.json", lambda p: p.write_bytes(b""), "empty"),
-    "summary_truncated": ("summary.json", _truncate, "in JSON"),
+    "summarytruncated": ("summary.json", truncate, "in JSON"),
     "summary_not_json": ("summary.json", lambda p: p.write_bytes(b"\xff\xfebinary"), "UTF-8"),
     "summary_a_list": ("summary.json", lambda p: p.write_text("[1, 2]"), "a JSON object"),
     "summary_wrong_kind": (
@@ -49,7 +36,7 @@ DAMAGES = {
     ),
     "summary_no_status": ("summary.json", lambda p: _json_edit(p, status=None), "status"),
     "geometry_empty": ("geometry.json", lambda p: p.write_bytes(b""), "empty"),
-    "geometry_truncated": ("geometry.json", _truncate, "in JSON"),
+    "geometrytruncated": ("geometry.json", truncate, "in JSON"),
     "geometry_a_number": ("geometry.json", lambda p: p.write_text("3"), "a JSON object"),
     "geometry_no_lanes": ("geometry.json", lambda p: p.write_text("{}"), "lanes"),
     "geometry_flat_path": (
@@ -65,8 +52,8 @@ DAMAGES = {
         "conflict_zones[0].polygon",
     ),
     "timeseries_empty": ("timeseries.parquet", lambda p: p.write_bytes(b""), "empty"),
-    "timeseries_truncated": ("timeseries.parquet", _truncate, "Parquet"),
-    "timeseries_text_x": ("timeseries.parquet", lambda p: _retype(p, "x", "far"), "column x"),
+    "timeseriestruncated": ("timeseries.parquet", truncate, "Parquet"),
+    "timeseries_text_x": ("timeseries.parquet", lambda p: retype_column(p, "x", "far"), "column x"),
     "timeseries_no_pose": (
         "timeseries.parquet",
         lambda p: pd.DataFrame({"t": [0.0]}).to_parquet(p),
@@ -77,9 +64,13 @@ DAMAGES = {
         lambda p: pq.write_table(pq.read_table(p).slice(0, 0), p),
         "rows = 0",
     ),
-    "foes_truncated": ("foes.parquet", _truncate, "Parquet"),
-    "foes_numeric_id": ("foes.parquet", lambda p: _retype(p, "id", 7), "column id"),
-    "foes_text_speed": ("foes.parquet", lambda p: _retype(p, "speed", "fast"), "column speed"),
+    "foestruncated": ("foes.parquet", truncate, "Parquet"),
+    "foes_numeric_id": ("foes.parquet", lambda p: retype_column(p, "id", 7), "column id"),
+    "foes_text_speed": (
+        "foes.parquet",
+        lambda p: retype_column(p, "speed", "fast"),
+        "column speed",
+    ),
 }
 
 
