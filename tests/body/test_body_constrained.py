@@ -11,8 +11,9 @@ import pytest
 
 from _support import ramp_hold_back
 from drivermodel.body import Body, BodyParams
-from drivermodel.body.constrained import _f_velocity, active_force_slope
+from drivermodel.body.constrained import active_force_slope
 from drivermodel.body.multibody import grip_constraints
+from drivermodel.body.muscle_curves import f_velocity
 from drivermodel.body.muscles import P_A_F, P_F_LEN, P_L_OPT, P_V_MAX
 from drivermodel.body.planar import C_HELD, C_KD, C_KP, C_PSI
 from drivermodel.body.regrip import ARM26_ELBOW_RANGE, ARM26_SHOULDER_RANGE
@@ -31,10 +32,15 @@ def test_active_force_slope_is_the_derivative_of_thelens_force() -> None:
         v = rng.uniform(-0.6, 0.6, n) * v_scale  # shortening and lengthening
         base = rng.uniform(50.0, 500.0, n)  # [N] F_max f_L cos(alpha)
 
-        def force(a, v=v, base=base):
-            return base * a * _f_velocity(v, a, v_scale, mp[P_A_F], mp[P_F_LEN])
+        def fv(v, a):  # Thelen 2003's factor per muscle (muscle_curves.f_velocity)
+            return np.array(
+                [f_velocity(v[i], a[i], v_scale[i], mp[P_A_F, i], mp[P_F_LEN, i]) for i in range(n)]
+            )
 
-        k_f = base * _f_velocity(v, np.ones(n), v_scale, mp[P_A_F], mp[P_F_LEN])
+        def force(a, v=v, base=base):
+            return base * a * fv(v, a)
+
+        k_f = base * fv(v, np.ones(n))
         slope, offset = active_force_slope(a0, k_f, v, mp)
         np.testing.assert_allclose(slope * a0 + offset, force(a0), rtol=1e-12, atol=1e-9)
         h = 1e-5

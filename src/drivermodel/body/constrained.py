@@ -58,11 +58,6 @@ from drivermodel.body.planar import (
 )
 
 
-def _f_velocity(v: np.ndarray, a: np.ndarray, v_scale, a_f, f_len) -> np.ndarray:
-    """Thelen 2003 force-velocity factor, vectorised (``muscle_curves.f_velocity``)."""
-    return np.array([f_velocity(v[i], a[i], v_scale[i], a_f[i], f_len[i]) for i in range(len(v))])
-
-
 @jit
 def _slope_kernel(a0, k_f, v_m, mp, slope, offset):
     for i in range(a0.shape[0]):
