@@ -559,7 +559,7 @@
   const notes = [
     N + " frames, " + (N > 1 ? ((T[N - 1] - T[0]) / (N - 1)).toFixed(3) : "-") + " s apart (recorded every " + m.recorded_step + " s, shown at up to " + m.fps + " per second): every value shown is a recorded sample, none is interpolated.",
     "Road users: oriented footprints from foes.parquet (centre, heading, length, width); the ego's from timeseries.parquet (front bumper less half a length). Conflicting: the footprint entered one of the turn's conflict zones, or the driver judged its gap.",
-    "Events: PET per conflict zone at the second road user's entry (up to " + m.pet_event_max + " s), the minimum TTC per road user at its time (up to " + m.ttc_event_max + " s), collisions of the footprints (drivermodel.metrics), and the moment the run lost the car (control lost: out of its lane by more than 1 m, off the road, or the arm's QP infeasible for more than 0.1 s; drivermodel.metrics.control); red: PET below 1.5 s, a collision or control lost.",
+    "Events: PET per crossing or merge event of paths that meet, at its conflict area when the second road user entered it (up to " + m.pet_event_max + " s), the minimum TTC per road user at its time (up to " + m.ttc_event_max + " s), collisions of the footprints (drivermodel.metrics), and the moment the run lost the car (control lost: out of its lane by more than 1 m, off the road, or the arm's QP infeasible for more than 0.1 s; drivermodel.metrics.control); red: PET below 1.5 s, a collision or control lost.",
     "Phases shown are the trace's own: " + D.phase.names.join(", ") + ".",
   ];
   if (A.available) {
